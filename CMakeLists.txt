@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.16)
+project(ompl_manip VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(OMPL_MANIP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(OMPL_MANIP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(OMPL_MANIP_BUILD_DEMOS "Build the demo programs" ON)
+option(OMPL_MANIP_KEEP_ASSERTS "Keep assert() active in Release builds" ON)
+option(OMPL_MANIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+if(OMPL_MANIP_KEEP_ASSERTS)
+  # Release optimisation, but assertions stay on (the project's test builds
+  # check invariants with assert()).
+  string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
+endif()
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(OMPL_MANIP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(ompl REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+find_package(tinyxml2 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+set(OMPL_MANIP_SOURCES
+  src/model/LieGroup.cpp
+  src/model/ConfigurationSpace.cpp
+  src/model/Device.cpp
+  src/model/UrdfLoader.cpp
+  src/collision/MeshLoader.cpp
+  src/collision/CollisionScene.cpp
+  src/collision/CollisionChecker.cpp
+  src/spaces/ConfigurationStateSpace.cpp
+  src/spaces/CollisionValidityChecker.cpp
+)
+add_library(ompl_manip SHARED ${OMPL_MANIP_SOURCES})
+target_include_directories(ompl_manip PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>
+  ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(ompl_manip PUBLIC
+  ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${urdfdom_LIBRARIES}
+  PRIVATE assimp::assimp tinyxml2::tinyxml2 yaml-cpp Boost::filesystem)
+target_compile_definitions(ompl_manip PUBLIC
+  OMPL_MANIP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# The demo scenes library is needed by benchmarks and tests too.
+if(TRUE)
+  add_subdirectory(demos)
+endif()
+if(OMPL_MANIP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(OMPL_MANIP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(TARGETS ompl_manip LIBRARY DESTINATION lib)
+install(DIRECTORY include/ompl_manip DESTINATION include)

@@ -1,0 +1,7 @@
+# Scenes shared by the demos, the benchmarks and the tests.
+add_library(ompl_manip_demo_scenes STATIC scenes/DemoScenes.cpp)
+target_include_directories(ompl_manip_demo_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+target_link_libraries(ompl_manip_demo_scenes PUBLIC ompl_manip)
+
+add_executable(demo_ur5_rrtconnect demo_ur5_rrtconnect.cpp)
+target_link_libraries(demo_ur5_rrtconnect ompl_manip_demo_scenes)

@@ -1,0 +1,181 @@
+#include "ompl_manip/collision/CollisionScene.h"
+
+#include "ompl_manip/collision/MeshLoader.h"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+
+#include <tinyxml2.h>
+
+#include <map>
+#include <stdexcept>
+
+namespace ompl_manip
+{
+    namespace collision
+    {
+        namespace
+        {
+            std::pair<int, int> ordered(int a, int b)
+            {
+                return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+            }
+        }  // namespace
+
+        CollisionScene::CollisionScene(model::DeviceConstPtr device) : device_(std::move(device))
+        {
+            if (!device_)
+                throw std::invalid_argument("CollisionScene: null device");
+            // Meshes read once per (file, scale), shared by every link that uses them.
+            std::map<std::pair<std::string, std::vector<double>>, std::shared_ptr<fcl::CollisionGeometryd>> meshes;
+            const auto &links = device_->links();
+            for (std::size_t l = 0; l < links.size(); ++l)
+                for (const auto &spec : links[l].collisions)
+                {
+                    CollisionGeometry g;
+                    g.link = static_cast<int>(l);
+                    g.placement = spec.origin;
+                    switch (spec.type)
+                    {
+                        case model::GeometrySpec::Type::Box:
+                            g.geometry = std::make_shared<fcl::Boxd>(spec.size.x(), spec.size.y(), spec.size.z());
+                            break;
+                        case model::GeometrySpec::Type::Cylinder:
+                            g.geometry = std::make_shared<fcl::Cylinderd>(spec.size.x(), spec.size.y());
+                            break;
+                        case model::GeometrySpec::Type::Sphere:
+                            g.geometry = std::make_shared<fcl::Sphered>(spec.size.x());
+                            break;
+                        case model::GeometrySpec::Type::Mesh:
+                        {
+                            auto key = std::make_pair(spec.meshFile,
+                                                      std::vector<double>{spec.scale.x(), spec.scale.y(), spec.scale.z()});
+                            auto it = meshes.find(key);
+                            if (it == meshes.end())
+                            {
+                                try
+                                {
+                                    it = meshes.emplace(key, loadMeshModel(spec.meshFile, spec.scale)).first;
+                                }
+                                catch (const std::exception &e)
+                                {
+                                    throw std::runtime_error("URDF '" + spec.sourceFile + "', link '" + links[l].name +
+                                                             "' <collision>: " + e.what());
+                                }
+                            }
+                            g.geometry = it->second;
+                            break;
+                        }
+                    }
+                    g.geometry->computeLocalAABB();
+                    g.localCenter = g.placement.act(g.geometry->aabb_center);
+                    g.radius = g.geometry->aabb_radius;
+                    geometries_.push_back(g);
+                }
+            rebuildPairs();
+        }
+
+        bool CollisionScene::defaultTested(int a, int b) const
+        {
+            if (a == b)
+                return false;
+            const auto &links = device_->links();
+            const auto &sa = links[a].supportJoints, &sb = links[b].supportJoints;
+            if (sa.empty() && sb.empty())
+                return false;  // both static
+            if (sa == sb)
+                return false;  // rigidly attached: their distance never changes
+            // Adjacent: one joint with degrees of freedom between them (one support list is the
+            // other plus one joint).
+            const auto &shorter = sa.size() < sb.size() ? sa : sb;
+            const auto &longer = sa.size() < sb.size() ? sb : sa;
+            if (longer.size() == shorter.size() + 1 && std::equal(shorter.begin(), shorter.end(), longer.begin()))
+                return false;
+            return true;
+        }
+
+        bool CollisionScene::isDisabled(int a, int b) const
+        {
+            return disabled_.count(ordered(a, b)) > 0;
+        }
+
+        void CollisionScene::disableCollision(int a, int b)
+        {
+            const int n = static_cast<int>(device_->links().size());
+            if (a < 0 || b < 0 || a >= n || b >= n)
+                throw std::invalid_argument("CollisionScene::disableCollision: link index out of range");
+            disabled_.insert(ordered(a, b));
+            rebuildPairs();
+        }
+
+        void CollisionScene::disableCollision(const std::string &linkA, const std::string &linkB)
+        {
+            disableCollision(device_->linkIndex(linkA), device_->linkIndex(linkB));
+        }
+
+        void CollisionScene::enableCollision(int a, int b)
+        {
+            disabled_.erase(ordered(a, b));
+            rebuildPairs();
+        }
+
+        std::size_t CollisionScene::loadDisabledCollisions(const std::string &srdfFile, const std::string &modelName)
+        {
+            tinyxml2::XMLDocument doc;
+            if (doc.LoadFile(srdfFile.c_str()) != tinyxml2::XML_SUCCESS)
+                throw std::runtime_error("SRDF '" + srdfFile + "': " +
+                                         (doc.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND
+                                              ? std::string("cannot open the file")
+                                              : "malformed XML at line " + std::to_string(doc.ErrorLineNum()) + ": " +
+                                                    doc.ErrorStr()));
+            const tinyxml2::XMLElement *root = doc.RootElement();
+            std::size_t count = 0;
+            for (auto *e = root->FirstChildElement("disable_collisions"); e;
+                 e = e->NextSiblingElement("disable_collisions"))
+            {
+                const char *l1 = e->Attribute("link1");
+                const char *l2 = e->Attribute("link2");
+                const std::string where = "SRDF '" + srdfFile + "' line " + std::to_string(e->GetLineNum()) +
+                                          " <disable_collisions>: ";
+                if (!l1 || !l2)
+                    throw std::runtime_error(where + "needs attributes link1 and link2");
+                // A name with a '/' already names its model ("table/top"), else it is in modelName.
+                auto full = [&](const char *name) {
+                    const std::string s(name);
+                    return s.find('/') == std::string::npos ? modelName + "/" + s : s;
+                };
+                const int a = device_->findLink(full(l1)), b = device_->findLink(full(l2));
+                if (a < 0)
+                    throw std::runtime_error(where + "unknown link '" + full(l1) + "'");
+                if (b < 0)
+                    throw std::runtime_error(where + "unknown link '" + full(l2) + "'");
+                disabled_.insert(ordered(a, b));
+                ++count;
+            }
+            rebuildPairs();
+            return count;
+        }
+
+        std::vector<int> CollisionScene::geometriesOfLink(int link) const
+        {
+            std::vector<int> result;
+            for (std::size_t i = 0; i < geometries_.size(); ++i)
+                if (geometries_[i].link == link)
+                    result.push_back(static_cast<int>(i));
+            return result;
+        }
+
+        void CollisionScene::rebuildPairs()
+        {
+            pairs_.clear();
+            for (std::size_t i = 0; i < geometries_.size(); ++i)
+                for (std::size_t j = i + 1; j < geometries_.size(); ++j)
+                {
+                    const int a = geometries_[i].link, b = geometries_[j].link;
+                    if (defaultTested(a, b) && !isDisabled(a, b))
+                        pairs_.push_back(CollisionPair{static_cast<int>(i), static_cast<int>(j)});
+                }
+        }
+    }  // namespace collision
+}  // namespace ompl_manip

@@ -1,0 +1,135 @@
+#include "ompl_manip/model/LieGroup.h"
+
+#include <cmath>
+
+namespace ompl_manip
+{
+    namespace model
+    {
+        Transform Transform::fromXyzRpy(const Eigen::Vector3d &xyz, const Eigen::Vector3d &rpy)
+        {
+            const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                                       Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                                       Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                                          .toRotationMatrix();
+            return Transform(R, xyz);
+        }
+
+        Eigen::Matrix3d skew(const Eigen::Vector3d &v)
+        {
+            Eigen::Matrix3d S;
+            S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+            return S;
+        }
+
+        Eigen::Matrix3d so3Exp(const Eigen::Vector3d &omega)
+        {
+            const double t2 = omega.squaredNorm();
+            const Eigen::Matrix3d W = skew(omega);
+            double a, b;  // R = I + a W + b W²
+            if (t2 < 1e-12)
+            {
+                a = 1.0 - t2 / 6.0;
+                b = 0.5 - t2 / 24.0;
+            }
+            else
+            {
+                const double t = std::sqrt(t2);
+                a = std::sin(t) / t;
+                b = (1.0 - std::cos(t)) / t2;
+            }
+            return Eigen::Matrix3d::Identity() + a * W + b * W * W;
+        }
+
+        Eigen::Vector3d so3Log(const Eigen::Matrix3d &R)
+        {
+            const double cosTheta = std::min(1.0, std::max(-1.0, 0.5 * (R.trace() - 1.0)));
+            const Eigen::Vector3d axisTimesSin(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));  // 2 sinθ u
+            if (cosTheta > 0.0)
+            {
+                // θ < π/2: sin θ is a good denominator; θ / sin θ by a series near 0.
+                const double theta = std::acos(cosTheta);
+                const double s = std::sin(theta);
+                const double factor = theta < 1e-6 ? 0.5 * (1.0 + theta * theta / 6.0) : 0.5 * theta / s;
+                return factor * axisTimesSin;
+            }
+            // θ ≥ π/2: use the symmetric part, R + Rᵀ = 2 cosθ I + 2 (1 - cosθ) u uᵀ.
+            const double theta = std::acos(cosTheta);
+            const Eigen::Matrix3d B = 0.5 * (R + R.transpose()) - cosTheta * Eigen::Matrix3d::Identity();
+            // B = (1 - cosθ) u uᵀ: take the column of largest diagonal.
+            int k = 0;
+            B.diagonal().maxCoeff(&k);
+            Eigen::Vector3d u = B.col(k) / std::sqrt(std::max(B(k, k), 1e-300) * (1.0 - cosTheta));
+            u.normalize();
+            // Fix the sign of u with the antisymmetric part (2 sinθ u); at θ = π either sign is right.
+            if (u.dot(axisTimesSin) < 0.0)
+                u = -u;
+            return theta * u;
+        }
+
+        Eigen::Matrix3d so3LeftJacobian(const Eigen::Vector3d &omega)
+        {
+            const double t2 = omega.squaredNorm();
+            const Eigen::Matrix3d W = skew(omega);
+            double a, b;  // J = I + a W + b W²
+            if (t2 < 1e-10)
+            {
+                a = 0.5 - t2 / 24.0;
+                b = 1.0 / 6.0 - t2 / 120.0;
+            }
+            else
+            {
+                const double t = std::sqrt(t2);
+                a = (1.0 - std::cos(t)) / t2;
+                b = (t - std::sin(t)) / (t2 * t);
+            }
+            return Eigen::Matrix3d::Identity() + a * W + b * W * W;
+        }
+
+        Eigen::Matrix3d so3LeftJacobianInverse(const Eigen::Vector3d &omega)
+        {
+            const double t2 = omega.squaredNorm();
+            const Eigen::Matrix3d W = skew(omega);
+            double b;  // J⁻¹ = I - W/2 + b W²
+            if (t2 < 1e-10)
+                b = 1.0 / 12.0 + t2 / 720.0;
+            else
+            {
+                const double t = std::sqrt(t2);
+                b = (1.0 - t * std::sin(t) / (2.0 * (1.0 - std::cos(t)))) / t2;
+            }
+            return Eigen::Matrix3d::Identity() - 0.5 * W + b * W * W;
+        }
+
+        Eigen::Quaterniond quaternionIntegrate(const Eigen::Quaterniond &q, const Eigen::Vector3d &omega)
+        {
+            const double t = omega.norm();
+            Eigen::Quaterniond e;
+            if (t < 1e-12)
+            {
+                e.w() = 1.0 - t * t / 8.0;
+                e.vec() = 0.5 * omega;
+            }
+            else
+            {
+                e.w() = std::cos(0.5 * t);
+                e.vec() = (std::sin(0.5 * t) / t) * omega;
+            }
+            Eigen::Quaterniond r = e * q;
+            r.normalize();
+            return r;
+        }
+
+        Eigen::Vector3d quaternionDifference(const Eigen::Quaterniond &q0, const Eigen::Quaterniond &q1)
+        {
+            Eigen::Quaterniond d = q1 * q0.conjugate();
+            if (d.w() < 0.0)
+                d.coeffs() = -d.coeffs();  // the shorter of q1 and -q1
+            const double vn = d.vec().norm();
+            if (vn < 1e-12)
+                return 2.0 * d.vec();  // 2 asin(|v|)/|v| → 2
+            const double angle = 2.0 * std::atan2(vn, d.w());
+            return (angle / vn) * d.vec();
+        }
+    }  // namespace model
+}  // namespace ompl_manip

@@ -19,8 +19,8 @@ namespace ompl_manip
 
         model::Transform ur5GripperPlacement()
         {
-            // Between the finger pads (fingers span X 0.04..0.10 of gripper_link).
-            return model::Transform(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.075, 0.0, 0.0));
+            // Between the finger pads (the centre of the finger pads, demos/models/ur5.urdf).
+            return model::Transform(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.07, 0.0, 0.0));
         }
 
         Ur5TableScene makeUr5TableScene(bool withHeldBox)

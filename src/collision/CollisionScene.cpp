@@ -86,11 +86,19 @@ namespace ompl_manip
                 return false;  // both static
             if (sa == sb)
                 return false;  // rigidly attached: their distance never changes
-            // Adjacent: one joint with degrees of freedom between them (one support list is the
-            // other plus one joint).
-            const auto &shorter = sa.size() < sb.size() ? sa : sb;
-            const auto &longer = sa.size() < sb.size() ? sb : sa;
-            if (longer.size() == shorter.size() + 1 && std::equal(shorter.begin(), shorter.end(), longer.begin()))
+            // Adjacent: links of one model whose rigid bodies (links merged through fixed joints) are
+            // connected by one joint. A root joint to the world is virtual: links of different
+            // models are never adjacent.
+            if (links[a].model != links[b].model || links[a].model.empty())
+                return true;
+            auto bodyRoot = [&](int l) {
+                while (links[l].parentJoint >= 0 && device_->joints()[links[l].parentJoint].type == model::JointType::Fixed)
+                    l = links[l].parentLink;
+                return l;
+            };
+            const int ra = bodyRoot(a), rb = bodyRoot(b);
+            auto parentBody = [&](int root) { return links[root].parentLink >= 0 ? bodyRoot(links[root].parentLink) : -1; };
+            if (parentBody(ra) == rb || parentBody(rb) == ra)
                 return false;
             return true;
         }

@@ -94,7 +94,7 @@ int main(int argc, char **argv)
 
     // 2. Collision checks.
     collision::CollisionChecker checker(scene.collision);
-    std::vector<double> checkTimes(samples);
+    std::vector<double> checkTimes(samples), validTimes;
     std::size_t valid = 0;
     for (std::size_t i = 0; i < samples; ++i)
     {
@@ -103,9 +103,12 @@ int main(int argc, char **argv)
         const auto t1 = Clock::now();
         checkTimes[i] = std::chrono::duration<double, std::nano>(t1 - t0).count();
         valid += ok;
+        if (ok)
+            validTimes.push_back(checkTimes[i]);  // collision-free: every pair was examined
     }
 
     const double fk = median(fkTimes), cc = median(checkTimes);
+    const double ccValid = validTimes.empty() ? 0.0 : median(validTimes);
     std::cout << "UR5-like arm, " << samples << " random configurations (seed " << seed << ")\n";
     std::cout << "  FK (" << device.frames().size() << " frames) + gripper Jacobian: median " << fk << " ns, p90 "
               << percentile(fkTimes, 0.9) << " ns\n";
@@ -114,9 +117,10 @@ int main(int argc, char **argv)
               << percentile(checkTimes, 0.9) << " ns; " << valid << " valid ("
               << 100.0 * valid / samples << " %), " << double(checker.narrowPhaseTests()) / samples
               << " narrow-phase tests per check\n";
+    std::cout << "  isValid on the collision-free configurations only: median " << ccValid << " ns\n";
     std::cout << "  (checksum " << checksum << ")\n";
     std::cout << "{\"fk_jacobian_ns\": " << fk << ", \"collision_check_ns\": " << cc
-              << ", \"valid_fraction\": " << double(valid) / samples << ", \"samples\": " << samples << "}"
+              << ", \"collision_check_free_ns\": " << ccValid << ", \"valid_fraction\": " << double(valid) / samples << ", \"samples\": " << samples << "}"
               << std::endl;
     return 0;
 }

@@ -14,6 +14,7 @@ namespace ompl_manip
           , data_(*scene_->device())
           , transforms_(scene_->geometries().size(), fcl::Transform3d::Identity())
           , centers_(scene_->geometries().size(), Eigen::Vector3d::Zero())
+          , halfExtents_(scene_->geometries().size(), Eigen::Vector3d::Zero())
           , q_(scene_->device()->nq())
         {
             request_.num_max_contacts = 1;
@@ -50,13 +51,17 @@ namespace ompl_manip
                 T.translation() += L.p;
                 centers_[i].noalias() = L.R * g.localCenter;
                 centers_[i] += L.p;
+                // World axis-aligned box around the oriented box: |R| times the half sides.
+                const Eigen::Matrix3d axes = L.R * g.localAxes;
+                halfExtents_[i].noalias() = axes.cwiseAbs() * g.localHalfExtents;
             }
             for (const auto &pair : scene_->pairs())
             {
                 const auto &a = geometries[pair.first], &b = geometries[pair.second];
-                const double r = a.radius + b.radius;
-                if ((centers_[pair.first] - centers_[pair.second]).squaredNorm() > r * r)
-                    continue;  // bounding spheres apart
+                if (((centers_[pair.first] - centers_[pair.second]).cwiseAbs() -
+                     (halfExtents_[pair.first] + halfExtents_[pair.second]))
+                        .maxCoeff() > 0.0)
+                    continue;  // bounding boxes apart
                 result_.clear();
                 ++narrowPhaseTests_;
                 if (fcl::collide(a.geometry.get(), transforms_[pair.first], b.geometry.get(), transforms_[pair.second],

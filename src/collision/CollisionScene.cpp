@@ -69,8 +69,11 @@ namespace ompl_manip
                         }
                     }
                     g.geometry->computeLocalAABB();
-                    g.localCenter = g.placement.act(g.geometry->aabb_center);
-                    g.radius = g.geometry->aabb_radius;
+                    // The geometry's own axis-aligned box, carried as an oriented box of the link.
+                    const auto &box = g.geometry->aabb_local;
+                    g.localCenter = g.placement.act(0.5 * (box.min_ + box.max_));
+                    g.localHalfExtents = 0.5 * (box.max_ - box.min_);
+                    g.localAxes = g.placement.R;
                     geometries_.push_back(g);
                 }
             rebuildPairs();

@@ -141,6 +141,17 @@ namespace ompl_manip
             return add(Component{ComponentType::SE3, name, 0, 0, 7, 6, lower, upper});
         }
 
+        void ConfigurationSpace::append(const ConfigurationSpace &other, const std::string &prefix)
+        {
+            const int first = nv_;
+            for (Component c : other.components_)
+            {
+                c.name = prefix + c.name;
+                add(std::move(c));
+            }
+            weights_.segment(first, other.nv_) = other.weights_;
+        }
+
         std::size_t ConfigurationSpace::componentIndex(const std::string &name) const
         {
             for (std::size_t i = 0; i < components_.size(); ++i)

@@ -71,7 +71,7 @@ namespace ompl_manip
             const int index = static_cast<int>(links_.size());
             totalMass_ += link.mass;
             linkByName_[link.name] = index;
-            frames_.push_back(Frame{link.name, index, Transform()});
+            frames_.push_back(Frame{link.name, index, Transform(), true});
             frameByName_[link.name] = static_cast<int>(frames_.size()) - 1;
             links_.push_back(std::move(link));
             return index;
@@ -136,7 +136,7 @@ namespace ompl_manip
             if (!placement.R.allFinite() || !placement.p.allFinite() ||
                 (placement.R * placement.R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6)
                 throw std::invalid_argument("Device::addFrame: frame '" + name + "' has an invalid placement");
-            frames_.push_back(Frame{name, link, placement});
+            frames_.push_back(Frame{name, link, placement, placement.isApprox(Transform(), 0.0)});
             frameByName_[name] = static_cast<int>(frames_.size()) - 1;
             return static_cast<int>(frames_.size()) - 1;
         }
@@ -278,7 +278,12 @@ namespace ompl_manip
                 }
             }
             for (std::size_t f = 0; f < frames_.size(); ++f)
-                data.linkPoses[frames_[f].link].composeInto(frames_[f].placement, data.framePoses[f]);
+            {
+                if (frames_[f].identityPlacement)
+                    data.framePoses[f] = data.linkPoses[frames_[f].link];
+                else
+                    data.linkPoses[frames_[f].link].composeInto(frames_[f].placement, data.framePoses[f]);
+            }
         }
 
         void Device::addJointColumns(const DeviceData &data, int j, const Eigen::Vector3d &x,

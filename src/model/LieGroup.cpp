@@ -54,7 +54,9 @@ namespace ompl_manip
                 return factor * axisTimesSin;
             }
             // θ ≥ π/2: use the symmetric part, R + Rᵀ = 2 cosθ I + 2 (1 - cosθ) u uᵀ.
-            const double theta = std::acos(cosTheta);
+            // θ from atan2(sin θ, cos θ): acos loses half the digits near π (θ = π - ε gives
+            // cos θ = -1 + ε²/2, which rounds to -1 for ε < 1e-8).
+            const double theta = std::atan2(0.5 * axisTimesSin.norm(), cosTheta);
             const Eigen::Matrix3d B = 0.5 * (R + R.transpose()) - cosTheta * Eigen::Matrix3d::Identity();
             // B = (1 - cosθ) u uᵀ: take the column of largest diagonal.
             int k = 0;
@@ -80,7 +82,8 @@ namespace ompl_manip
             else
             {
                 const double t = std::sqrt(t2);
-                a = (1.0 - std::cos(t)) / t2;
+                const double sh = std::sin(0.5 * t);
+                a = 2.0 * sh * sh / t2;  // (1 - cos t) / t², without the cancellation near 0
                 b = (t - std::sin(t)) / (t2 * t);
             }
             return Eigen::Matrix3d::Identity() + a * W + b * W * W;
@@ -95,8 +98,10 @@ namespace ompl_manip
                 b = 1.0 / 12.0 + t2 / 720.0;
             else
             {
-                const double t = std::sqrt(t2);
-                b = (1.0 - t * std::sin(t) / (2.0 * (1.0 - std::cos(t)))) / t2;
+                // t sin t / (2 (1 - cos t)) = (t/2) cot(t/2), without the cancellation of 1 - cos t
+                // (which made J⁻¹ wrong by up to ~1e-6 for t ≈ 1e-5).
+                const double h = 0.5 * std::sqrt(t2);
+                b = (1.0 - h * std::cos(h) / std::sin(h)) / t2;
             }
             return Eigen::Matrix3d::Identity() - 0.5 * W + b * W * W;
         }

@@ -57,7 +57,8 @@ namespace ompl_manip
             CollisionSceneConstPtr scene_;
             model::DeviceData data_;
             std::vector<fcl::Transform3d> transforms_;
-            std::vector<Eigen::Vector3d> centers_;
+            std::vector<Eigen::Vector3d> centers_;      ///< world bounding-box centres
+            std::vector<Eigen::Vector3d> halfExtents_;  ///< world axis-aligned half sides
             fcl::CollisionRequestd request_;
             fcl::CollisionResultd result_;
             Eigen::VectorXd q_;

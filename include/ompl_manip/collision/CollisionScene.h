@@ -36,8 +36,9 @@ namespace ompl_manip
             std::shared_ptr<fcl::CollisionGeometryd> geometry;
             int link{0};
             model::Transform placement;  ///< in the link frame
-            Eigen::Vector3d localCenter{Eigen::Vector3d::Zero()};  ///< bounding-sphere centre in the link frame
-            double radius{0.0};                                    ///< bounding-sphere radius
+            Eigen::Vector3d localCenter{Eigen::Vector3d::Zero()};  ///< bounding-box centre in the link frame
+            Eigen::Vector3d localHalfExtents{Eigen::Vector3d::Zero()};  ///< bounding-box half sides, link frame axes
+            Eigen::Matrix3d localAxes{Eigen::Matrix3d::Identity()};    ///< bounding-box axes in the link frame
         };
 
         /** \brief Two geometries to test. */

@@ -84,6 +84,9 @@ namespace ompl_manip
             /** \brief Append R³ × SO(3) with bounds on x, y, z. */
             std::size_t addSE3(const std::string &name, const Eigen::Vector3d &lower, const Eigen::Vector3d &upper);
 
+            /** \brief Append every component of another space (names prefixed with `prefix`). */
+            void append(const ConfigurationSpace &other, const std::string &prefix = "");
+
             int nq() const
             {
                 return nq_;

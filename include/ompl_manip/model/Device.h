@@ -113,6 +113,7 @@ namespace ompl_manip
             std::string name;
             int link{0};
             Transform placement;  ///< in the link frame
+            bool identityPlacement{false};  ///< placement is exactly the identity (FK copies the link pose)
         };
 
         class DeviceData;

@@ -1,0 +1,37 @@
+# GoogleTest suites of ompl_manip, run by CTest.
+#
+# To add a suite, append one line at the end of this file:
+#
+#     ompl_manip_add_test(test_my_layer test_my_layer.cpp [more sources...])
+#
+# The executable links ompl_manip, GTest::gtest_main (so do not write a main())
+# and GTest::gmock (matchers such as testing::HasSubstr), sees the compile
+# definition OMPL_MANIP_SOURCE_DIR (the source tree, to find demos/models/...)
+# and each TEST is registered with CTest on its own by gtest_discover_tests.
+# Tests that need randomness use a fixed-seed ompl::RNG instance
+# (ompl::RNG rng(seed)) so that every run is reproducible.
+
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+function(ompl_manip_add_test NAME)
+  if(ARGC LESS 2)
+    message(FATAL_ERROR "ompl_manip_add_test(${NAME} ...): no source files given")
+  endif()
+  add_executable(${NAME} ${ARGN})
+  target_link_libraries(${NAME} PRIVATE ompl_manip GTest::gtest_main GTest::gmock)
+  # ompl_manip already exports this definition publicly; repeating the identical value
+  # keeps the suites usable if that ever changes (CMake drops the duplicate).
+  target_compile_definitions(${NAME} PRIVATE OMPL_MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${NAME}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# model layer
+ompl_manip_add_test(test_lie_group test_lie_group.cpp)
+ompl_manip_add_test(test_configuration_space test_configuration_space.cpp)
+ompl_manip_add_test(test_device test_device.cpp)
+ompl_manip_add_test(test_collision test_collision.cpp)
+ompl_manip_add_test(test_state_space test_state_space.cpp)
+target_link_libraries(test_state_space PRIVATE ompl_manip_demo_scenes)

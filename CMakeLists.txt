@@ -48,6 +48,11 @@ set(OMPL_MANIP_SOURCES
   src/collision/MeshLoader.cpp
   src/collision/CollisionScene.cpp
   src/collision/CollisionChecker.cpp
+  src/constraints/DifferentiableFunction.cpp
+  src/constraints/Functions.cpp
+  src/constraints/Constraint.cpp
+  src/constraints/NewtonRaphsonSolver.cpp
+  src/constraints/OmplConstraint.cpp
   src/spaces/ConfigurationStateSpace.cpp
   src/spaces/CollisionValidityChecker.cpp
 )

@@ -1,2 +1,5 @@
 add_executable(bench_kinematics bench_kinematics.cpp)
 target_link_libraries(bench_kinematics ompl_manip_demo_scenes)
+
+add_executable(bench_projection bench_projection.cpp)
+target_link_libraries(bench_projection ompl_manip_demo_scenes)

@@ -35,3 +35,7 @@ ompl_manip_add_test(test_device test_device.cpp)
 ompl_manip_add_test(test_collision test_collision.cpp)
 ompl_manip_add_test(test_state_space test_state_space.cpp)
 target_link_libraries(test_state_space PRIVATE ompl_manip_demo_scenes)
+
+# constraints layer
+ompl_manip_add_test(test_functions test_functions.cpp)
+target_link_libraries(test_functions PRIVATE ompl_manip_demo_scenes)

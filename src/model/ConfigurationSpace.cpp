@@ -110,13 +110,13 @@ namespace ompl_manip
         }
 
         std::size_t ConfigurationSpace::addRealVector(const std::string &name, const Eigen::VectorXd &lower,
-                                                      const Eigen::VectorXd &upper)
+                                                      const Eigen::VectorXd &upper, bool angular)
         {
             if (lower.size() != upper.size() || lower.size() == 0)
                 throw std::invalid_argument("ConfigurationSpace: component '" + name +
                                             "' needs lower and upper bounds of the same, non-zero size");
             const int n = static_cast<int>(lower.size());
-            return add(Component{ComponentType::RealVector, name, 0, 0, n, n, lower, upper});
+            return add(Component{ComponentType::RealVector, name, 0, 0, n, n, lower, upper, angular});
         }
 
         std::size_t ConfigurationSpace::addSO2(const std::string &name)
@@ -430,20 +430,23 @@ namespace ompl_manip
             }
         }
 
-        std::string ConfigurationSpace::boundsViolation(ConstRef q, double tolerance) const
+        bool ConfigurationSpace::checkBounds(ConstRef q, double tolerance, std::string *why) const
         {
-            std::ostringstream msg;
+            // The message is only formatted when there is a violation to report.
+            auto fail = [why](auto &&write) {
+                if (why)
+                {
+                    std::ostringstream msg;
+                    write(msg);
+                    *why = msg.str();
+                }
+                return false;
+            };
             if (q.size() != nq_)
-            {
-                msg << "configuration has " << q.size() << " coordinates, expected " << nq_;
-                return msg.str();
-            }
+                return fail([&](std::ostream &m) { m << "configuration has " << q.size() << " coordinates, expected " << nq_; });
             for (int i = 0; i < nq_; ++i)
                 if (!std::isfinite(q[i]))
-                {
-                    msg << "coordinate " << i << " is " << q[i];
-                    return msg.str();
-                }
+                    return fail([&](std::ostream &m) { m << "coordinate " << i << " is " << q[i]; });
             for (const auto &c : components_)
             {
                 const int nt = translationSize(c);
@@ -451,11 +454,10 @@ namespace ompl_manip
                 {
                     const double x = q[c.iq + i];
                     if (x < c.lower[i] - tolerance || x > c.upper[i] + tolerance)
-                    {
-                        msg << "component '" << c.name << "' coordinate " << i << " = " << x << " outside ["
-                            << c.lower[i] << ", " << c.upper[i] << "]";
-                        return msg.str();
-                    }
+                        return fail([&](std::ostream &m) {
+                            m << "component '" << c.name << "' coordinate " << i << " = " << x << " outside ["
+                              << c.lower[i] << ", " << c.upper[i] << "]";
+                        });
                 }
                 const int rq = c.iq + rotationOffsetQ(c);
                 int n = 0;
@@ -467,18 +469,24 @@ namespace ompl_manip
                 {
                     const double len = q.segment(rq, n).norm();
                     if (std::abs(len - 1.0) > std::max(tolerance, 1e-9) * 10.0)
-                    {
-                        msg << "component '" << c.name << "' rotation has norm " << len << ", expected 1";
-                        return msg.str();
-                    }
+                        return fail([&](std::ostream &m) {
+                            m << "component '" << c.name << "' rotation has norm " << len << ", expected 1";
+                        });
                 }
             }
-            return std::string();
+            return true;
+        }
+
+        std::string ConfigurationSpace::boundsViolation(ConstRef q, double tolerance) const
+        {
+            std::string why;
+            checkBounds(q, tolerance, &why);
+            return why;
         }
 
         bool ConfigurationSpace::satisfiesBounds(ConstRef q, double tolerance) const
         {
-            return boundsViolation(q, tolerance).empty();
+            return checkBounds(q, tolerance, nullptr);
         }
 
         void ConfigurationSpace::enforceBounds(Ref q) const
@@ -491,6 +499,14 @@ namespace ompl_manip
                     double &x = q[c.iq + i];
                     if (std::isnan(x))
                         x = 0.5 * (c.lower[i] + c.upper[i]);
+                    if (c.angular && std::isfinite(x) && (x < c.lower[i] || x > c.upper[i]))
+                    {
+                        // The same rotation, shifted by whole turns toward the interval.
+                        const double turns = std::ceil((c.lower[i] - x) / (2.0 * pi));
+                        const double shifted = x + turns * 2.0 * pi;  // smallest shift ≥ lower
+                        if (shifted <= c.upper[i])
+                            x = shifted;
+                    }
                     x = std::min(std::max(x, c.lower[i]), c.upper[i]);
                 }
             }

@@ -91,6 +91,8 @@ namespace ompl_manip
                 case JointType::Fixed:
                     break;
                 case JointType::Revolute:
+                    component = space_.addRealVector(joint.name, lower, upper, true);
+                    break;
                 case JointType::Prismatic:
                     component = space_.addRealVector(joint.name, lower, upper);
                     break;

@@ -59,6 +59,10 @@ namespace ompl_manip
             int nv;
             Eigen::VectorXd lower;  ///< lower bounds of the translational part
             Eigen::VectorXd upper;  ///< upper bounds of the translational part
+            /** RealVector only: the coordinates are angles (bounded revolute joints). enforceBounds
+                then first shifts a value by multiples of 2π into the bounds (the same rotation) and
+                clamps only if no shift fits. */
+            bool angular{false};
         };
 
         /** \brief A product of Lie groups with its operations. Immutable after construction
@@ -74,7 +78,8 @@ namespace ompl_manip
             ConfigurationSpace() = default;
 
             /** \brief Append Rⁿ with bounds (prismatic joints, bounded revolute joints). Returns the component index. */
-            std::size_t addRealVector(const std::string &name, const Eigen::VectorXd &lower, const Eigen::VectorXd &upper);
+            std::size_t addRealVector(const std::string &name, const Eigen::VectorXd &lower, const Eigen::VectorXd &upper,
+                                      bool angular = false);
             /** \brief Append SO(2) (unbounded revolute joint). */
             std::size_t addSO2(const std::string &name);
             /** \brief Append R² × SO(2) with bounds on x and y. */
@@ -146,7 +151,8 @@ namespace ompl_manip
             void normalize(Ref q) const;
             /** \brief Translations within bounds (with tolerance), unit SO(2)/quaternion parts, no NaN. */
             bool satisfiesBounds(ConstRef q, double tolerance = 1e-9) const;
-            /** \brief Clamp translations into bounds and normalise rotations. */
+            /** \brief Bring translations into bounds (angles of a bounded revolute joint are first shifted
+                by multiples of 2π, then clamped) and normalise rotations. */
             void enforceBounds(Ref q) const;
             /** \brief Human-readable reason why q is not in the space, or "" if it is. */
             std::string boundsViolation(ConstRef q, double tolerance = 1e-9) const;
@@ -162,6 +168,7 @@ namespace ompl_manip
 
         private:
             std::size_t add(Component c);
+            bool checkBounds(ConstRef q, double tolerance, std::string *why) const;
 
             std::vector<Component> components_;
             int nq_{0};

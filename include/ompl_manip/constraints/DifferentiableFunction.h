@@ -1,0 +1,139 @@
+/* ompl_manip — differentiable functions of a configuration (thesis Sec. 2.1.2).
+ *
+ * A function f maps a configuration q (nq coordinates, nv velocities) to a
+ * value in an output Lie group (R^m, SO(3), R³ × SO(3), SO(2), …), described
+ * by a model::ConfigurationSpace so that values can be compared with
+ * ConfigurationSpace::difference. Its Jacobian is outputNv × nv: the output
+ * velocity (spatial for rotations, as everywhere in ompl_manip) per input
+ * velocity.
+ *
+ * Functions are descriptions, safe to share between threads; what an
+ * evaluation scribbles on (forward kinematics, frame Jacobians) lives in a
+ * FunctionWorkspace owned by the caller (a solver, one per thread).
+ */
+#ifndef OMPL_MANIP_CONSTRAINTS_DIFFERENTIABLE_FUNCTION_
+#define OMPL_MANIP_CONSTRAINTS_DIFFERENTIABLE_FUNCTION_
+
+#include "ompl_manip/model/ConfigurationSpace.h"
+#include "ompl_manip/model/Device.h"
+
+#include <ompl/util/ClassForward.h>
+
+#include <Eigen/Core>
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_manip
+{
+    namespace constraints
+    {
+        OMPL_CLASS_FORWARD(DifferentiableFunction);
+        using DifferentiableFunctionConstPtr = std::shared_ptr<const DifferentiableFunction>;
+
+        /** \brief Scratch memory of function evaluations: kinematics of a device at the last q
+            (computed once for all functions of a stack evaluated at the same q) and scratch
+            matrices sized on first use. Not thread safe: one per solver / thread. */
+        class FunctionWorkspace
+        {
+        public:
+            /** \brief Forward kinematics of `device` at q, recomputed only when q or the device change. */
+            model::DeviceData &kinematics(const model::Device &device, const Eigen::Ref<const Eigen::VectorXd> &q);
+            /** \brief A scratch matrix of the given size (allocated on first use only). The reference
+                stays valid when other slots are requested later (callers hold several at once). */
+            Eigen::MatrixXd &matrix(std::size_t slot, int rows, int cols);
+            /** \brief Forget the cached kinematics (after the device or q changed behind our back). */
+            void invalidate()
+            {
+                kinematicsValid_ = false;
+            }
+
+        private:
+            const model::Device *device_{nullptr};
+            std::unique_ptr<model::DeviceData> data_;
+            Eigen::VectorXd q_;
+            bool kinematicsValid_{false};
+            std::deque<Eigen::MatrixXd> matrices_;  // a deque: growing it keeps references to slots valid
+        };
+
+        class DifferentiableFunction
+        {
+        public:
+            /** \param name for diagnostics
+                \param nq, nv sizes of the input configuration and velocity
+                \param outputSpace the Lie group of the values */
+            DifferentiableFunction(std::string name, int nq, int nv, model::ConfigurationSpace outputSpace);
+            virtual ~DifferentiableFunction() = default;
+
+            const std::string &name() const
+            {
+                return name_;
+            }
+            int inputSize() const
+            {
+                return nq_;
+            }
+            int inputDerivativeSize() const
+            {
+                return nv_;
+            }
+            const model::ConfigurationSpace &outputSpace() const
+            {
+                return outputSpace_;
+            }
+            /** \brief Size of a value (outputSpace().nq()). */
+            int outputSize() const
+            {
+                return outputSpace_.nq();
+            }
+            /** \brief Rows of the Jacobian (outputSpace().nv()). */
+            int outputDerivativeSize() const
+            {
+                return outputSpace_.nv();
+            }
+
+            /** \brief The value and (if jacobian is not null) the outputNv × nv Jacobian at q. */
+            virtual void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
+                                 Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const = 0;
+
+            /** \brief A Lipschitz constant K of the Jacobian (‖J(q1) − J(q2)‖_F ≤ K ‖q1 ⊖ q2‖₂), used by
+                the continuous projectors (Lemma 2.1): the user's value if set, else the function's
+                own bound (Appendix A for frame functions), else a negative value meaning "unknown"
+                (a projector then estimates it once with estimateLipschitzConstant). */
+            double lipschitzConstant() const
+            {
+                return userLipschitz_ > 0.0 ? userLipschitz_ : analyticLipschitzConstant();
+            }
+            void setLipschitzConstant(double K);
+
+            /** \brief Convenience forms (allocate; not for hot paths). */
+            Eigen::VectorXd value(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+            Eigen::MatrixXd jacobian(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+
+        protected:
+            /** \brief The function's own K (Appendix A); a negative value means "estimate by sampling". */
+            virtual double analyticLipschitzConstant() const
+            {
+                return -1.0;
+            }
+        private:
+            std::string name_;
+            int nq_, nv_;
+            model::ConfigurationSpace outputSpace_;
+            double userLipschitz_{-1.0};
+        };
+
+        /** \brief Sampled estimate of the Jacobian's Lipschitz constant: the largest
+            ‖J(q ⊕ δ) − J(q)‖_F / ‖δ‖ over `samples` random q in `space` and small random δ (‖δ‖ ≈ step),
+            times a safety factor of 1.5. An estimate, not a bound. */
+        double estimateLipschitzConstant(const DifferentiableFunction &f, const model::ConfigurationSpace &space,
+                                         unsigned int samples = 200, double step = 1e-2, unsigned long seed = 1);
+
+        /** \brief Output space R^m (one RealVector component with wide bounds). */
+        model::ConfigurationSpace vectorSpace(int m, const std::string &name = "value");
+    }  // namespace constraints
+}  // namespace ompl_manip
+
+#endif

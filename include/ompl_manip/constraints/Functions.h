@@ -1,0 +1,168 @@
+/* ompl_manip — the library of differentiable functions on a model::Device.
+ *
+ * Frame functions take frame indices of the device (Device::frameIndex); a
+ * frame index of -1 means the world. Values of transformations live in
+ * R³ × SO(3) (translation, then quaternion x y z w); their Jacobians give the
+ * relative linear velocity and the relative angular velocity, both expressed
+ * in the reference frame A. The Lipschitz constant of each is the bound of
+ * thesis Appendix A (Eq. A.4) over the joints between the two frames.
+ */
+#ifndef OMPL_MANIP_CONSTRAINTS_FUNCTIONS_
+#define OMPL_MANIP_CONSTRAINTS_FUNCTIONS_
+
+#include "ompl_manip/constraints/DifferentiableFunction.h"
+
+#include <functional>
+
+namespace ompl_manip
+{
+    namespace constraints
+    {
+        /** \brief Base of the functions computed from frames of a device. */
+        class DeviceFunction : public DifferentiableFunction
+        {
+        public:
+            DeviceFunction(std::string name, model::DeviceConstPtr device, model::ConfigurationSpace outputSpace);
+            const model::DeviceConstPtr &device() const
+            {
+                return device_;
+            }
+
+        protected:
+            /** \brief Appendix A bound for the joints that move frame b relative to frame a
+                (-1: world). */
+            double frameLipschitzBound(int frameA, int frameB) const;
+            model::DeviceConstPtr device_;
+        };
+
+        /** \brief Pose of frame B in frame A: value (p, q) ∈ R³ × SO(3). */
+        class RelativeTransformation : public DeviceFunction
+        {
+        public:
+            RelativeTransformation(const std::string &name, model::DeviceConstPtr device, int frameA, int frameB);
+            void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
+                         Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
+
+        protected:
+            double analyticLipschitzConstant() const override;
+
+        private:
+            int frameA_, frameB_;
+        };
+
+        /** \brief Position of frame B's origin in frame A: value in R³. */
+        class RelativePosition : public DeviceFunction
+        {
+        public:
+            RelativePosition(const std::string &name, model::DeviceConstPtr device, int frameA, int frameB);
+            void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
+                         Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
+
+        protected:
+            double analyticLipschitzConstant() const override;
+
+        private:
+            int frameA_, frameB_;
+        };
+
+        /** \brief Orientation of frame B in frame A: value in SO(3). */
+        class RelativeOrientation : public DeviceFunction
+        {
+        public:
+            RelativeOrientation(const std::string &name, model::DeviceConstPtr device, int frameA, int frameB);
+            void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
+                         Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
+
+        protected:
+            double analyticLipschitzConstant() const override;
+
+        private:
+            int frameA_, frameB_;
+        };
+
+        /** \brief Centre of mass of the whole device in the world: value in R³. */
+        class CenterOfMass : public DeviceFunction
+        {
+        public:
+            CenterOfMass(const std::string &name, model::DeviceConstPtr device);
+            void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
+                         Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
+
+        protected:
+            double analyticLipschitzConstant() const override;
+        };
+
+        /** \brief The value of one joint, in the joint's own group (R, SO(2), R² × SO(2), R³ × SO(3)).
+            Locking it (constraint value = its current value) keeps the joint still. */
+        class LockedJoint : public DeviceFunction
+        {
+        public:
+            LockedJoint(const std::string &name, model::DeviceConstPtr device, int joint);
+            void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
+                         Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
+            int joint() const
+            {
+                return joint_;
+            }
+
+        protected:
+            double analyticLipschitzConstant() const override
+            {
+                return 0.0;  // the Jacobian is constant
+            }
+
+        private:
+            int joint_;
+        };
+
+        /** \brief Several functions of the same input, values concatenated (output spaces multiplied). */
+        class FunctionStack : public DifferentiableFunction
+        {
+        public:
+            FunctionStack(const std::string &name, std::vector<DifferentiableFunctionConstPtr> functions);
+            void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
+                         Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
+            const std::vector<DifferentiableFunctionConstPtr> &functions() const
+            {
+                return functions_;
+            }
+
+        protected:
+            /** \brief √(Σ Kᵢ²), unknown if one is unknown. */
+            double analyticLipschitzConstant() const override;
+
+        private:
+            std::vector<DifferentiableFunctionConstPtr> functions_;
+        };
+
+        /** \brief A function of a vector input (nq = nv = n) into R^m given by two callables, for
+            problems stated by equations (circles, spheres, OMPL constraints). */
+        class VectorFunction : public DifferentiableFunction
+        {
+        public:
+            using Value = std::function<void(const Eigen::Ref<const Eigen::VectorXd> &, Eigen::Ref<Eigen::VectorXd>)>;
+            using Jacobian = std::function<void(const Eigen::Ref<const Eigen::VectorXd> &, Eigen::Ref<Eigen::MatrixXd>)>;
+            /** \param lipschitz a known Lipschitz constant of the Jacobian, or a negative value if unknown */
+            VectorFunction(const std::string &name, int n, int m, Value value, Jacobian jacobian, double lipschitz = -1.0);
+            void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
+                         Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
+
+        protected:
+            double analyticLipschitzConstant() const override
+            {
+                return lipschitz_;
+            }
+
+        private:
+            Value value_;
+            Jacobian jacobian_;
+            double lipschitz_;
+        };
+
+        /** \brief The Appendix A bound (Eq. A.4) for a chain with nR rotations, nT translations and
+            nS spherical joints whose joint centres are at most L apart. */
+        double appendixABound(int nR, int nT, int nS, double L);
+    }  // namespace constraints
+}  // namespace ompl_manip
+
+#endif

@@ -1,0 +1,297 @@
+#include "ompl_manip/constraints/NewtonRaphsonSolver.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ompl_manip
+{
+    namespace constraints
+    {
+        const char *solverStatusName(SolverStatus status)
+        {
+            switch (status)
+            {
+                case SolverStatus::Success:
+                    return "success";
+                case SolverStatus::MaxIterations:
+                    return "maximum iterations";
+                case SolverStatus::Diverged:
+                    return "diverged";
+                case SolverStatus::Singular:
+                    return "singular";
+                case SolverStatus::OutOfBounds:
+                    return "out of bounds";
+                case SolverStatus::InvalidInput:
+                    return "invalid input";
+            }
+            return "unknown";
+        }
+
+        NewtonRaphsonSolver::NewtonRaphsonSolver(std::shared_ptr<const model::ConfigurationSpace> space,
+                                                 ConstraintSet constraints, SolverSettings settings)
+          : space_(std::move(space)), constraints_(std::move(constraints)), settings_(settings)
+        {
+            if (!space_)
+                throw std::invalid_argument("NewtonRaphsonSolver: null configuration space");
+            if (!constraints_.empty() && (constraints_.nq() != space_->nq() || constraints_.nv() != space_->nv()))
+                throw std::invalid_argument("NewtonRaphsonSolver: constraints '" + constraints_.describe() +
+                                            "' take configurations of size " + std::to_string(constraints_.nq()) +
+                                            ", the space has " + std::to_string(space_->nq()));
+            if (!(settings_.tolerance > 0.0) || settings_.maxIterations == 0)
+                throw std::invalid_argument("NewtonRaphsonSolver: tolerance and maxIterations must be positive");
+            allocate();
+        }
+
+        void NewtonRaphsonSolver::allocate()
+        {
+            const unsigned int L = constraints_.levels();
+            const int nv = space_->nv();
+            e_.resize(L);
+            J_.resize(L);
+            norms_.assign(L, 0.0);
+            cod_.clear();
+            for (unsigned int l = 0; l < L; ++l)
+            {
+                e_[l].resize(constraints_.rows(l));
+                J_[l].resize(constraints_.rows(l), nv);
+                cod_.emplace_back(constraints_.rows(l), nv);
+            }
+            dq_.resize(nv);
+            if (L > 0)
+            {
+                gram_.resize(constraints_.rows(0), constraints_.rows(0));
+                llt_ = Eigen::LLT<Eigen::MatrixXd>(constraints_.rows(0));
+                lambda_.resize(constraints_.rows(0));
+            }
+            step_.resize(nv);
+            candidate_.resize(space_->nq());
+            N_.resize(nv, nv);
+            A_.resize(0, nv);
+            stacked_.resize(constraints_.rows(), nv);
+            svd_ = Eigen::JacobiSVD<Eigen::MatrixXd, Eigen::HouseholderQRPreconditioner>(constraints_.rows(), nv);
+        }
+
+        unsigned int NewtonRaphsonSolver::evaluate(const Eigen::Ref<const Eigen::VectorXd> &q, bool withJacobian,
+                                                   unsigned int upTo, unsigned int alreadyEvaluated, bool stopEarly)
+        {
+            const unsigned int L = constraints_.levels();
+            unsigned int first = L;
+            for (unsigned int l = 0; l < L && l <= upTo; ++l)
+            {
+                if (l < alreadyEvaluated)
+                {
+                    if (!(norms_[l] <= settings_.tolerance) && first == L)
+                    {
+                        first = l;
+                        if (stopEarly)
+                            return l;
+                    }
+                    continue;
+                }
+                if (withJacobian)
+                {
+                    Eigen::Ref<Eigen::MatrixXd> J(J_[l]);
+                    constraints_.error(l, q, workspace_, e_[l], &J);
+                }
+                else
+                    constraints_.error(l, q, workspace_, e_[l], nullptr);
+                norms_[l] = e_[l].norm();
+                if (!(norms_[l] <= settings_.tolerance) && first == L)  // NaN counts as unsatisfied
+                {
+                    first = l;
+                    if (stopEarly)
+                        return l;
+                }
+            }
+            return first;
+        }
+
+        double NewtonRaphsonSolver::squaredError(unsigned int upTo) const
+        {
+            double s = 0.0;
+            for (unsigned int l = 0; l <= upTo && l < norms_.size(); ++l)
+                s += norms_[l] * norms_[l];
+            return s;
+        }
+
+        SolverStatus NewtonRaphsonSolver::solve(Eigen::Ref<Eigen::VectorXd> q)
+        {
+            iterations_ = 0;
+            errorNorm_ = 0.0;
+            if (q.size() != space_->nq() || !q.allFinite())
+                return SolverStatus::InvalidInput;
+            if (settings_.respectBounds)
+                space_->enforceBounds(q);
+            if (constraints_.empty())
+                return SolverStatus::Success;
+            const unsigned int L = constraints_.levels();
+            bool clamped = false;
+            double initial = -1.0;
+            unsigned int evaluated = 0;  // levels whose error and Jacobian at q are already known
+            for (;; ++iterations_)
+            {
+                const unsigned int k = evaluate(q, true, L, evaluated, true);
+                evaluated = 0;
+                errorNorm_ = std::sqrt(squaredError(k));
+                if (k == L)
+                    return SolverStatus::Success;
+                if (!std::isfinite(errorNorm_))
+                    return SolverStatus::Diverged;
+                if (initial < 0.0)
+                    initial = errorNorm_;
+                else if (errorNorm_ > settings_.divergenceFactor * std::max(1.0, initial))
+                    return SolverStatus::Diverged;
+                if (iterations_ >= settings_.maxIterations)
+                    return clamped ? SolverStatus::OutOfBounds : SolverStatus::MaxIterations;
+
+                // Descent direction: stack of tasks over levels 0..k (levels above k are satisfied and
+                // constrain the step through their null space).
+                int rankK = 0;
+                if (k == 0)
+                    rankK = leastNormStep(J_[0], e_[0], cod_[0]);
+                else
+                {
+                    dq_.setZero();
+                    N_.setIdentity();
+                    for (unsigned int l = 0; l <= k; ++l)
+                    {
+                        A_.noalias() = J_[l] * N_;
+                        r_ = -e_[l];
+                        r_.noalias() -= J_[l] * dq_;
+                        cod_[l].setThreshold(settings_.singularThreshold);
+                        cod_[l].compute(A_);
+                        dq_.noalias() += cod_[l].solve(r_);
+                        if (l < k)
+                            N_.noalias() -= cod_[l].pseudoInverse() * A_;
+                        else
+                            rankK = static_cast<int>(cod_[l].rank());
+                    }
+                }
+                if (rankK == 0 || !dq_.allFinite())
+                    return SolverStatus::Singular;
+
+                // Step length.
+                double alpha = settings_.alpha;
+                if (settings_.stepPolicy == StepPolicy::Sequence)
+                    alpha = settings_.alpha -
+                            (settings_.alpha - settings_.sequenceAlpha0) * std::pow(settings_.sequenceRate, iterations_);
+                const double dqNorm = dq_.norm();
+                if (dqNorm * alpha > settings_.maxStep)
+                    alpha = settings_.maxStep / dqNorm;
+                const double e2 = squaredError(k);
+                for (;;)
+                {
+                    step_ = alpha * dq_;
+                    space_->integrate(q, step_, candidate_);
+                    bool wasClamped = false;
+                    if (settings_.respectBounds && !space_->satisfiesBounds(candidate_, 0.0))
+                    {
+                        space_->enforceBounds(candidate_);
+                        wasClamped = true;
+                    }
+                    if (settings_.stepPolicy != StepPolicy::LineSearch || alpha <= settings_.alphaMin)
+                    {
+                        clamped = wasClamped;
+                        break;
+                    }
+                    // Evaluated with the Jacobian: an accepted candidate needs it next iteration.
+                    evaluate(candidate_, true, k, 0, false);
+                    const double c2 = squaredError(k);
+                    if (c2 <= (1.0 - settings_.armijo * alpha) * e2)
+                    {
+                        clamped = wasClamped;
+                        evaluated = k + 1;
+                        break;
+                    }
+                    alpha *= 0.5;
+                }
+                if (!candidate_.allFinite())
+                    return SolverStatus::Diverged;
+                q = candidate_;
+            }
+        }
+
+        int NewtonRaphsonSolver::leastNormStep(const Eigen::MatrixXd &J, const Eigen::VectorXd &e,
+                                               Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> &cod)
+        {
+            // Full row rank (the usual case): dq = −Jᵀ (J Jᵀ)⁻¹ e through a Cholesky factorisation of the
+            // small m × m Gram matrix; a pivot below the threshold means rank deficiency, then the
+            // complete orthogonal decomposition gives the minimum-norm least-squares step.
+            const int m = static_cast<int>(J.rows());
+            if (m <= J.cols() && m > 0)
+            {
+                gram_.noalias() = J * J.transpose();
+                llt_.compute(gram_);
+                if (llt_.info() == Eigen::Success)
+                {
+                    const auto &L = llt_.matrixLLT();
+                    const double dmax = L.diagonal().maxCoeff(), dmin = L.diagonal().minCoeff();
+                    if (dmin > std::sqrt(settings_.singularThreshold) * dmax && dmin > 1e-150)
+                    {
+                        lambda_ = -e;
+                        llt_.solveInPlace(lambda_);
+                        dq_.noalias() = J.transpose() * lambda_;
+                        return m;
+                    }
+                }
+            }
+            cod.setThreshold(settings_.singularThreshold);
+            cod.compute(J);
+            dq_.noalias() = cod.solve(-e);
+            return static_cast<int>(cod.rank());
+        }
+
+        double NewtonRaphsonSolver::sigma(const Eigen::Ref<const Eigen::VectorXd> &q)
+        {
+            Eigen::Ref<Eigen::MatrixXd> J(stacked_);
+            Eigen::VectorXd e(constraints_.rows());
+            constraints_.error(q, workspace_, e, &J);
+            svd_.compute(stacked_);
+            const auto &s = svd_.singularValues();
+            rank_ = 0;
+            if (s.size() == 0 || !(s[0] > 0.0))
+                return 0.0;
+            const double threshold = std::max(settings_.singularThreshold * s[0], 1e-12);
+            double smallest = s[0];
+            for (int i = 0; i < s.size(); ++i)
+                if (s[i] > threshold)
+                {
+                    smallest = s[i];
+                    ++rank_;
+                }
+            return smallest;
+        }
+
+        bool NewtonRaphsonSolver::isSatisfied(const Eigen::Ref<const Eigen::VectorXd> &q)
+        {
+            return constraints_.isSatisfied(q, workspace_, settings_.tolerance);
+        }
+
+        void NewtonRaphsonSolver::error(const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::Ref<Eigen::VectorXd> e)
+        {
+            constraints_.error(q, workspace_, e, nullptr);
+        }
+
+        double NewtonRaphsonSolver::lipschitzConstant()
+        {
+            if (lipschitz_ < -1.5)
+            {
+                lipschitz_ = constraints_.lipschitzConstant();
+                if (lipschitz_ < 0.0)
+                {
+                    // Some function has no bound: estimate the stack by sampling, once.
+                    double s = 0.0;
+                    for (std::size_t i = 0; i < constraints_.size(); ++i)
+                    {
+                        const auto &f = *constraints_.constraint(i)->function();
+                        const double K = f.lipschitzConstant() >= 0.0 ? f.lipschitzConstant()
+                                                                       : estimateLipschitzConstant(f, *space_);
+                        s += K * K;
+                    }
+                    lipschitz_ = std::sqrt(s);
+                }
+            }
+            return lipschitz_;
+        }
+    }  // namespace constraints
+}  // namespace ompl_manip

@@ -53,8 +53,10 @@ set(OMPL_MANIP_SOURCES
   src/constraints/Constraint.cpp
   src/constraints/NewtonRaphsonSolver.cpp
   src/constraints/OmplConstraint.cpp
+  src/projection/PathProjector.cpp
   src/spaces/ConfigurationStateSpace.cpp
   src/spaces/CollisionValidityChecker.cpp
+  src/spaces/ContinuousProjectedStateSpace.cpp
 )
 add_library(ompl_manip SHARED ${OMPL_MANIP_SOURCES})
 target_include_directories(ompl_manip PUBLIC

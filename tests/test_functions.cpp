@@ -25,6 +25,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -344,6 +345,31 @@ TEST(FunctionJacobian, ConvenienceFormsMatchWorkspaceForms)
     }
 }
 
+TEST(FunctionLipschitz, UserValueOverridesAndZeroIsAValue)
+{
+    const Mixed &m = mixed();
+    RelativeTransformation f("T", m.device, -1, m.gripper);
+    const double analytic = f.lipschitzConstant();
+    EXPECT_GT(analytic, 0.0);
+    f.setLipschitzConstant(0.5);
+    EXPECT_EQ(f.lipschitzConstant(), 0.5);
+    VectorFunction linear(
+        "linear", 2, 1, [](const Eigen::Ref<const Vec> &x, Eigen::Ref<Vec> v) { v[0] = x[0] + x[1]; },
+        [](const Eigen::Ref<const Vec> &, Eigen::Ref<Mat> J) { J << 1, 1; });
+    EXPECT_LT(linear.lipschitzConstant(), 0.0);  // unknown
+    linear.setLipschitzConstant(0.0);             // a constant Jacobian: K = 0 is exact
+    EXPECT_EQ(linear.lipschitzConstant(), 0.0);
+    EXPECT_THROW(f.setLipschitzConstant(-1.0), std::invalid_argument);
+    EXPECT_THROW(f.setLipschitzConstant(std::nan("")), std::invalid_argument);
+    EXPECT_THROW(f.setLipschitzConstant(std::numeric_limits<double>::infinity()), std::invalid_argument);
+    EXPECT_EQ(f.lipschitzConstant(), 0.5);
+    // Stacks combine the pieces' constants: √(0.5² + 0²).
+    auto g = std::make_shared<RelativeTransformation>("T", m.device, -1, m.gripper);
+    g->setLipschitzConstant(0.5);
+    auto l = std::make_shared<LockedJoint>("j1", m.device, m.device->jointIndex("planar3/j1"));
+    EXPECT_EQ(FunctionStack("s", {g, l}).lipschitzConstant(), 0.5);
+}
+
 // ==================================================================== (b) values by hand
 
 TEST(FunctionValue, PlanarArmByHand)
@@ -384,9 +410,9 @@ TEST(FunctionValue, PlanarArmByHand)
 
 TEST(FunctionValue, RigidlyAttachedFramesOnTheUr5)
 {
-    // gripper frame = xyz 0.07 0 0 in gripper_link; gripper_link = tool0 rotated by -π/2 about y.
-    // So the gripper frame is (0, 0, 0.07) in tool0 and tool0 is (0, 0, -0.07) ... in the gripper frame
-    // expressed along the gripper's -X: A^T (pB − pA) must use A's axes.
+    // The gripper frame is xyz 0.07 0 0 in gripper_link, and gripper_link is tool0 rotated by −π/2
+    // about y (its +X = tool0 +z). So the gripper frame is at (0, 0, 0.07) in tool0, and tool0 at
+    // (−0.07, 0, 0) in the gripper frame: the value is R_Aᵀ (p_B − p_A), in A's axes.
     const Mixed &m = mixed();
     const int tool0 = m.device->frameIndex("ur5/tool0"), gl = m.device->frameIndex("ur5/gripper_link");
     RelativePosition gInTool("gInTool", m.device, tool0, m.gripper), tInGrip("tInGrip", m.device, m.gripper, tool0),
@@ -816,10 +842,11 @@ TEST(ConstraintSet, LeafRoundTrip)
 
 TEST(AppendixA, BoundFormula)
 {
-    // Eq. A.4: (R² + 6RS + 4S(S−1)) L² + 6TR + 6TS + R(R−1)/2 + RS.
+    // Eq. A.4 with the SO(3) diagonal: (R² + 6RS + 4S²) L² + 6TR + 6TS + R(R−1)/2 + RS.
     EXPECT_NEAR(appendixABound(6, 0, 0, 1.5), std::sqrt(36 * 2.25 + 15.0), 1e-12);
-    EXPECT_NEAR(appendixABound(1, 1, 1, 2.0), std::sqrt((1 + 6 + 0) * 4.0 + 6 + 6 + 0 + 1), 1e-12);
-    EXPECT_NEAR(appendixABound(0, 3, 2, 0.5), std::sqrt(8 * 0.25 + 0 + 36 + 0 + 0), 1e-12);
+    EXPECT_NEAR(appendixABound(1, 1, 1, 2.0), std::sqrt((1 + 6 + 4) * 4.0 + 6 + 6 + 0 + 1), 1e-12);
+    EXPECT_NEAR(appendixABound(0, 3, 2, 0.5), std::sqrt(16 * 0.25 + 0 + 36 + 0 + 0), 1e-12);
+    EXPECT_NEAR(appendixABound(0, 3, 1, 2.5), std::sqrt(4 * 6.25 + 18), 1e-12);  // ≥ 2L: a frame at L from a ball joint
     EXPECT_EQ(appendixABound(0, 2, 0, 3.0), 0.0);
 }
 
@@ -900,7 +927,8 @@ TEST(AppendixA, Arm7ToolWorldForm)
 TEST(AppendixA, RelativeFormsAndCenterOfMass)
 {
     // Beyond the world form: relative frames (the joints of frame A's chain act on the relative
-    // pose as an inverted chain), a free-floating box far from the arm's base, and the COM.
+    // pose as an inverted chain), a free-floating box 10 m from the arm's base (the static distance
+    // between the two chains belongs to L: without it K = 17.2 < ‖H‖_F = 23.0), and the COM.
     auto d = std::make_shared<Device>();
     d->addUrdfModel("ur5", modelDir() + "/ur5.urdf");
     d->addUrdfModel("box", modelDir() + "/box.urdf",
@@ -926,8 +954,8 @@ TEST(AppendixA, FloatingObjectWithAFarFrame)
                     RootJoint::floating(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1)));
     const int end = d->addFrame("box/end", "box/base_link", Transform(Eigen::Matrix3d::Identity(), {2.5, 0, 0}));
     checkBound(RelativeTransformation("beam end", d, -1, end), d->configurationSpace(), "floating beam end", 57);
-    checkBound(RelativeTransformation("beam end in box", d, d->frameIndex("box/base_link"), end),
-               d->configurationSpace(), "beam end in its own frame", 58);
+    RelativeTransformation rigid("beam end in box", d, d->frameIndex("box/base_link"), end);
+    EXPECT_EQ(rigid.lipschitzConstant(), 0.0);  // rigidly attached: no joint between the frames
     checkBound(RelativeTransformation("world in beam end", d, end, d->addFrame("fixed", "world", Transform())),
                d->configurationSpace(), "world origin in the beam end frame", 59);
 }

@@ -137,7 +137,10 @@ namespace ompl_manip
         double appendixABound(int nR, int nT, int nS, double L)
         {
             const double R = nR, T = nT, S = nS;
-            const double k2 = (R * R + 6.0 * R * S + 4.0 * S * std::max(0.0, S - 1.0)) * L * L + 6.0 * T * R +
+            // 4S² L² where the thesis prints 4S(S−1) L²: the diagonal blocks H^v_{j,j} of a spherical
+            // joint are not zero (‖H^v_{j,j}‖² = 4‖O_n O_j‖², a frame at r from a free-floating
+            // object's origin has ‖H‖_F = 2‖r‖), so Table A.1's SO(3) × SO(3) entry counts j = k too.
+            const double k2 = (R * R + 6.0 * R * S + 4.0 * S * S) * L * L + 6.0 * T * R +
                               6.0 * T * S + R * std::max(0.0, R - 1.0) / 2.0 + R * S;
             return std::sqrt(k2);
         }

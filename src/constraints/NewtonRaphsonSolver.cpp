@@ -178,6 +178,14 @@ namespace ompl_manip
                 const double dqNorm = dq_.norm();
                 if (dqNorm * alpha > settings_.maxStep)
                     alpha = settings_.maxStep / dqNorm;
+                if (settings_.respectBounds)
+                {
+                    // Shorten the step to stay inside the bounds (keeps its direction); a step that
+                    // leaves at once from a bound is clamped coordinate-wise below instead.
+                    const double tMax = space_->maxStepWithinBounds(q, dq_);
+                    if (tMax < alpha && tMax > 1e-3 * alpha)
+                        alpha = tMax;
+                }
                 const double e2 = squaredError(k);
                 for (;;)
                 {
@@ -195,7 +203,16 @@ namespace ompl_manip
                         break;
                     }
                     // Evaluated with the Jacobian: an accepted candidate needs it next iteration.
-                    evaluate(candidate_, true, k, 0, false);
+                    // Levels below one that the candidate breaks are not evaluated (see the class
+                    // comment); such a step is taken as it is, as a constant step would be: the
+                    // next iteration restores the broken level first.
+                    const unsigned int kc = evaluate(candidate_, true, k, 0, true);
+                    if (kc < k)
+                    {
+                        clamped = wasClamped;
+                        evaluated = kc + 1;
+                        break;
+                    }
                     const double c2 = squaredError(k);
                     if (c2 <= (1.0 - settings_.armijo * alpha) * e2)
                     {

@@ -5,6 +5,7 @@
 #include <boost/math/constants/constants.hpp>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -487,6 +488,26 @@ namespace ompl_manip
         bool ConfigurationSpace::satisfiesBounds(ConstRef q, double tolerance) const
         {
             return checkBounds(q, tolerance, nullptr);
+        }
+
+        double ConfigurationSpace::maxStepWithinBounds(ConstRef q, ConstRef v) const
+        {
+            double t = std::numeric_limits<double>::infinity();
+            for (const auto &c : components_)
+            {
+                if (c.angular)
+                    continue;
+                const int nt = translationSize(c);
+                for (int i = 0; i < nt; ++i)
+                {
+                    const double x = q[c.iq + i], dx = v[c.iv + i];
+                    if (dx > 0.0)
+                        t = std::min(t, std::max(0.0, (c.upper[i] - x) / dx));
+                    else if (dx < 0.0)
+                        t = std::min(t, std::max(0.0, (c.lower[i] - x) / dx));
+                }
+            }
+            return t;
         }
 
         void ConfigurationSpace::enforceBounds(Ref q) const

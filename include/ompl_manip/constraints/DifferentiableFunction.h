@@ -104,7 +104,7 @@ namespace ompl_manip
                 (a projector then estimates it once with estimateLipschitzConstant). */
             double lipschitzConstant() const
             {
-                return userLipschitz_ > 0.0 ? userLipschitz_ : analyticLipschitzConstant();
+                return userLipschitz_ >= 0.0 ? userLipschitz_ : analyticLipschitzConstant();  // 0 is a valid value
             }
             void setLipschitzConstant(double K);
 

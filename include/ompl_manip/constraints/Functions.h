@@ -160,7 +160,9 @@ namespace ompl_manip
         };
 
         /** \brief The Appendix A bound (Eq. A.4) for a chain with nR rotations, nT translations and
-            nS spherical joints whose joint centres are at most L apart. */
+            nS spherical joints whose joint centres (and the frame origin) are at most L apart:
+            √((nR² + 6 nR nS + 4 nS²) L² + 6 nT nR + 6 nT nS + nR(nR−1)/2 + nR nS). The thesis prints
+            4 nS(nS−1) L²; that misses the non-zero SO(3) × SO(3) diagonal blocks of the Hessian. */
         double appendixABound(int nR, int nT, int nS, double L);
     }  // namespace constraints
 }  // namespace ompl_manip

@@ -154,6 +154,10 @@ namespace ompl_manip
             /** \brief Bring translations into bounds (angles of a bounded revolute joint are first shifted
                 by multiples of 2π, then clamped) and normalise rotations. */
             void enforceBounds(Ref q) const;
+            /** \brief The largest t ≥ 0 such that the bounded translational coordinates of q ⊕ t v stay
+                within bounds (angles of revolute joints are not limited here: enforceBounds shifts them
+                by whole turns). Infinity if v leaves no bound; 0 if q is on a bound and v points out. */
+            double maxStepWithinBounds(ConstRef q, ConstRef v) const;
             /** \brief Human-readable reason why q is not in the space, or "" if it is. */
             std::string boundsViolation(ConstRef q, double tolerance = 1e-9) const;
 

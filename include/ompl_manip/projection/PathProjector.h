@@ -1,0 +1,229 @@
+/* ompl_manip — path projectors: project the straight path q0 → qe onto a constraint set
+ * (thesis Sec. 2.1.3, 2.2.3).
+ *
+ * A projector returns interpolation points (IPs) q0 = p_0, p_1, …, p_n that
+ * satisfy the constraints. For the continuous projectors (Progressive,
+ * Global, Recursive Hermite) consecutive IPs carry a continuity certificate
+ * (Lemma 2.1): the projection of the straight segment p_i → p_{i+1} is
+ * continuous, so the path "project(straight(p_i, p_{i+1})(t))" is a
+ * continuous constrained path. On success p_n = qe (or its projection); on
+ * failure the IPs are the longest validated prefix, starting at q0.
+ *
+ * A projector owns a NewtonRaphsonSolver (the constraints and their leaf,
+ * i.e. right-hand sides) and scratch memory: one projector per thread.
+ */
+#ifndef OMPL_MANIP_PROJECTION_PATH_PROJECTOR_
+#define OMPL_MANIP_PROJECTION_PATH_PROJECTOR_
+
+#include "ompl_manip/constraints/NewtonRaphsonSolver.h"
+
+#include <ompl/util/ClassForward.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_manip
+{
+    namespace projection
+    {
+        OMPL_CLASS_FORWARD(PathProjector);
+
+        /** \brief Parameters shared by the projectors; defaults from the thesis (Sec. 2.2.3). */
+        struct ProjectorSettings
+        {
+            double maxPointsPerUnitLength{20.0};  ///< N_max: at most this many IPs per unit of path length
+            double lambdaMin{0.001};              ///< λ_min: shortest interpolation step before giving up
+            unsigned int reductionIterations{40};  ///< Global: error-reduction sweeps without a new IP
+            double lipschitz{-1.0};  ///< K; negative: from the constraints (Appendix A or a sampled estimate)
+            double pointwiseStep{0.05};  ///< Pointwise: discretisation step (configuration-space distance)
+            double hermiteStep{0.01};    ///< RHP: stop subdividing when the Hermite curve is this close (β)
+            double hermiteMaxDepth{20};  ///< RHP: recursion depth limit
+        };
+
+        /** \brief Result of a path projection. */
+        struct PathProjection
+        {
+            bool success{false};
+            std::vector<Eigen::VectorXd> points;  ///< interpolation points, points.front() == q0
+            /** \brief Length (configuration-space distance along the IPs) of the path. */
+            double length() const;
+            void clear()
+            {
+                success = false;
+                points.clear();
+            }
+        };
+
+        enum class ProjectorType
+        {
+            Pointwise,
+            Progressive,
+            Global,
+            RecursiveHermite
+        };
+        const char *projectorTypeName(ProjectorType type);
+        /** \brief From "pointwise", "progressive", "global", "hermite"/"rhp"; throws std::invalid_argument. */
+        ProjectorType projectorTypeFromName(const std::string &name);
+
+        class PathProjector
+        {
+        public:
+            PathProjector(std::shared_ptr<const model::ConfigurationSpace> space, constraints::ConstraintSet constraints,
+                          ProjectorSettings settings = ProjectorSettings(),
+                          constraints::SolverSettings solverSettings = constraints::SolverSettings());
+            virtual ~PathProjector() = default;
+
+            virtual ProjectorType type() const = 0;
+            const char *name() const
+            {
+                return projectorTypeName(type());
+            }
+            /** \brief Whether consecutive IPs are certified continuous (all but Pointwise). */
+            virtual bool isContinuous() const
+            {
+                return true;
+            }
+
+            /** \brief Project the straight path q0 → qe. q0 must satisfy the constraints (else failure with
+                no point). Returns result.success. */
+            bool project(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &qe,
+                         PathProjection &result);
+
+            /** \brief The point at parameter t ∈ [0, 1] of the projected segment between two consecutive
+                IPs: proj(straight(a, b)(t)). Returns false if the projection fails. */
+            bool interpolate(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                             double t, Eigen::Ref<Eigen::VectorXd> out);
+
+            /** \brief K used for the continuity radius σ_r / K. */
+            double lipschitzConstant();
+            /** \brief σ_r at q (smallest non-zero singular value of the constraint Jacobian). */
+            double sigma(const Eigen::Ref<const Eigen::VectorXd> &q)
+            {
+                return solver_.sigma(q);
+            }
+
+            constraints::NewtonRaphsonSolver &solver()
+            {
+                return solver_;
+            }
+            /** \brief The constraints, to set the leaf (right-hand sides). */
+            constraints::ConstraintSet &constraints()
+            {
+                return solver_.constraints();
+            }
+            ProjectorSettings &settings()
+            {
+                return settings_;
+            }
+            const model::ConfigurationSpace &space() const
+            {
+                return *space_;
+            }
+
+            /** \brief Number of Newton-Raphson projections run since construction (statistics). */
+            std::size_t projections() const
+            {
+                return projections_;
+            }
+
+        protected:
+            /** \brief The algorithm: q0 satisfies the constraints; fill result.points (starting with q0). */
+            virtual bool doProject(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &qe,
+                                   PathProjection &result) = 0;
+            /** \brief Project q in place through the solver (counted). */
+            bool projectPoint(Eigen::Ref<Eigen::VectorXd> q);
+            /** \brief Euclidean norm of q1 ⊖ q0 (the ‖·‖₂ of Lemma 2.1). */
+            double tangentDistance(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &q1);
+
+            std::shared_ptr<const model::ConfigurationSpace> space_;
+            ProjectorSettings settings_;
+            constraints::NewtonRaphsonSolver solver_;
+            Eigen::VectorXd v_;  // tangent scratch
+            std::size_t projections_{0};
+        };
+
+        /** \brief Discretise at settings().pointwiseStep and project each sample: the baseline that jumps
+            between solution branches without noticing (no certificate). */
+        class PointwiseProjector : public PathProjector
+        {
+        public:
+            using PathProjector::PathProjector;
+            ProjectorType type() const override
+            {
+                return ProjectorType::Pointwise;
+            }
+            bool isContinuous() const override
+            {
+                return false;
+            }
+
+        protected:
+            bool doProject(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &qe,
+                           PathProjection &result) override;
+        };
+
+        /** \brief Progressive projection (Alg. 2.1): each new IP is the projection of a point toward qe
+            taken inside the continuity ball of the previous IP. */
+        class ProgressiveProjector : public PathProjector
+        {
+        public:
+            using PathProjector::PathProjector;
+            ProjectorType type() const override
+            {
+                return ProjectorType::Progressive;
+            }
+
+        protected:
+            bool doProject(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &qe,
+                           PathProjection &result) override;
+        };
+
+        /** \brief Global projection (Alg. 2.2): all IPs move together toward the manifold by Newton
+            iterations; IPs are inserted where consecutive continuity balls do not overlap. */
+        class GlobalProjector : public PathProjector
+        {
+        public:
+            using PathProjector::PathProjector;
+            ProjectorType type() const override
+            {
+                return ProjectorType::Global;
+            }
+
+        protected:
+            bool doProject(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &qe,
+                           PathProjection &result) override;
+        };
+
+        /** \brief Recursive Hermite projection (Hauser 2013, thesis Sec. 1.1.2.2): subdivide the path
+            at its middle, project the middle point, and recurse while the Hermite curve through the
+            projected points deviates from the straight chord; fails when the path stretches (the
+            projected middle is farther than the halves' length allows). */
+        class RecursiveHermiteProjector : public PathProjector
+        {
+        public:
+            using PathProjector::PathProjector;
+            ProjectorType type() const override
+            {
+                return ProjectorType::RecursiveHermite;
+            }
+
+        protected:
+            bool doProject(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &qe,
+                           PathProjection &result) override;
+
+        private:
+            bool recurse(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Eigen::VectorXd &ta,
+                         const Eigen::VectorXd &tb, int depth, std::vector<Eigen::VectorXd> &out);
+            Eigen::MatrixXd tangentBasis(const Eigen::VectorXd &q);
+        };
+
+        /** \brief A projector of the given type. */
+        PathProjectorPtr makeProjector(ProjectorType type, std::shared_ptr<const model::ConfigurationSpace> space,
+                                       constraints::ConstraintSet constraints,
+                                       ProjectorSettings settings = ProjectorSettings(),
+                                       constraints::SolverSettings solverSettings = constraints::SolverSettings());
+    }  // namespace projection
+}  // namespace ompl_manip
+
+#endif

@@ -1,0 +1,319 @@
+#include "ompl_manip/projection/PathProjector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ompl_manip
+{
+    namespace projection
+    {
+        const char *projectorTypeName(ProjectorType type)
+        {
+            switch (type)
+            {
+                case ProjectorType::Pointwise:
+                    return "pointwise";
+                case ProjectorType::Progressive:
+                    return "progressive";
+                case ProjectorType::Global:
+                    return "global";
+                case ProjectorType::RecursiveHermite:
+                    return "hermite";
+            }
+            return "unknown";
+        }
+
+        ProjectorType projectorTypeFromName(const std::string &name)
+        {
+            if (name == "pointwise")
+                return ProjectorType::Pointwise;
+            if (name == "progressive")
+                return ProjectorType::Progressive;
+            if (name == "global")
+                return ProjectorType::Global;
+            if (name == "hermite" || name == "rhp" || name == "recursive-hermite")
+                return ProjectorType::RecursiveHermite;
+            throw std::invalid_argument("unknown path projector '" + name +
+                                        "' (expected pointwise, progressive, global or hermite)");
+        }
+
+        double PathProjection::length() const
+        {
+            double l = 0.0;
+            for (std::size_t i = 1; i < points.size(); ++i)
+                l += (points[i] - points[i - 1]).norm();
+            return l;
+        }
+
+        PathProjector::PathProjector(std::shared_ptr<const model::ConfigurationSpace> space,
+                                     constraints::ConstraintSet constraints, ProjectorSettings settings,
+                                     constraints::SolverSettings solverSettings)
+          : space_(std::move(space)), settings_(settings), solver_(space_, std::move(constraints), solverSettings)
+          , v_(space_->nv())
+        {
+        }
+
+        double PathProjector::lipschitzConstant()
+        {
+            const double K = settings_.lipschitz > 0.0 ? settings_.lipschitz : solver_.lipschitzConstant();
+            return std::max(K, 1e-9);  // a zero K (constant Jacobian) means an infinite continuity radius
+        }
+
+        double PathProjector::tangentDistance(const Eigen::Ref<const Eigen::VectorXd> &q0,
+                                              const Eigen::Ref<const Eigen::VectorXd> &q1)
+        {
+            space_->difference(q0, q1, v_);
+            return v_.norm();
+        }
+
+        bool PathProjector::projectPoint(Eigen::Ref<Eigen::VectorXd> q)
+        {
+            ++projections_;
+            return solver_.solve(q) == constraints::SolverStatus::Success;
+        }
+
+        bool PathProjector::interpolate(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                                        double t, Eigen::Ref<Eigen::VectorXd> out)
+        {
+            space_->interpolate(a, b, t, out);
+            return projectPoint(out);
+        }
+
+        bool PathProjector::project(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &qe,
+                                    PathProjection &result)
+        {
+            result.clear();
+            if (q0.size() != space_->nq() || qe.size() != space_->nq())
+                throw std::invalid_argument(std::string(name()) + " projector: configurations of size " +
+                                            std::to_string(q0.size()) + " and " + std::to_string(qe.size()) +
+                                            ", expected " + std::to_string(space_->nq()));
+            if (!solver_.isSatisfied(q0))
+                return false;
+            result.success = doProject(q0, qe, result);
+            return result.success;
+        }
+
+        // ------------------------------------------------------------------ Pointwise
+        bool PointwiseProjector::doProject(const Eigen::Ref<const Eigen::VectorXd> &q0,
+                                           const Eigen::Ref<const Eigen::VectorXd> &qe, PathProjection &result)
+        {
+            result.points.emplace_back(q0);
+            const double d = space_->distance(q0, qe);
+            const int n = std::max(1, static_cast<int>(std::ceil(d / settings_.pointwiseStep)));
+            Eigen::VectorXd q(space_->nq());
+            for (int k = 1; k <= n; ++k)
+            {
+                if (!interpolate(q0, qe, static_cast<double>(k) / n, q))
+                    return false;
+                result.points.push_back(q);
+            }
+            return true;
+        }
+
+        // ------------------------------------------------------------------ Progressive (Alg. 2.1)
+        bool ProgressiveProjector::doProject(const Eigen::Ref<const Eigen::VectorXd> &q0,
+                                             const Eigen::Ref<const Eigen::VectorXd> &qeIn, PathProjection &result)
+        {
+            const double K = lipschitzConstant();
+            Eigen::VectorXd qe = qeIn;
+            if (!solver_.isSatisfied(qe) && !projectPoint(qe))
+            {
+                result.points.emplace_back(q0);
+                return false;
+            }
+            const double maxPoints = settings_.maxPointsPerUnitLength * tangentDistance(q0, qe);
+            Eigen::VectorXd current = q0, q(space_->nq());
+            result.points.push_back(current);
+            for (int depth = 0;; ++depth)
+            {
+                const double d = tangentDistance(current, qe);
+                const double sigma = solver_.sigma(current);
+                if (K * d < sigma)
+                {
+                    result.points.push_back(qe);
+                    return true;
+                }
+                if (depth > maxPoints)
+                    return false;
+                double lambda = sigma / K;
+                for (;;)
+                {
+                    if (lambda < settings_.lambdaMin)
+                        return false;
+                    const bool projected = interpolate(current, qe, std::min(1.0, lambda / d), q);
+                    lambda *= 0.5;
+                    if (projected && K * tangentDistance(current, q) < sigma)
+                        break;
+                }
+                result.points.push_back(q);
+                current = q;
+            }
+        }
+
+        // ------------------------------------------------------------------ Global (Alg. 2.2)
+        bool GlobalProjector::doProject(const Eigen::Ref<const Eigen::VectorXd> &q0,
+                                        const Eigen::Ref<const Eigen::VectorXd> &qe, PathProjection &result)
+        {
+            const double K = lipschitzConstant();
+            const double tolerance = solver_.settings().tolerance;
+            const double maxPoints = std::max(2.0, settings_.maxPointsPerUnitLength * tangentDistance(q0, qe));
+            std::vector<Eigen::VectorXd> &Q = result.points;
+            std::vector<double> sigma;
+            std::vector<bool> satisfied;
+            Q.emplace_back(q0);
+            Q.emplace_back(qe);
+            sigma.push_back(solver_.sigma(q0));
+            sigma.push_back(solver_.sigma(qe));
+            satisfied.push_back(true);
+            satisfied.push_back(solver_.isSatisfied(qe));
+            bool endKept = true;  // the last IP is (the projection of) qe
+            unsigned int sweepsWithoutInsertion = 0;
+            Eigen::VectorXd e(solver_.constraints().rows()), q(space_->nq());
+
+            const unsigned int savedIterations = solver_.settings().maxIterations;
+            bool repeat = true;
+            while (repeat)
+            {
+                repeat = false;
+                // One Newton-Raphson iteration P_α on every IP that violates the constraints.
+                solver_.settings().maxIterations = 1;
+                for (std::size_t k = 1; k < Q.size(); ++k)
+                    if (!satisfied[k])
+                    {
+                        ++projections_;
+                        const auto status = solver_.solve(Q[k]);
+                        satisfied[k] = status == constraints::SolverStatus::Success || solver_.isSatisfied(Q[k]);
+                        sigma[k] = solver_.sigma(Q[k]);
+                        repeat = true;
+                    }
+                solver_.settings().maxIterations = savedIterations;
+
+                bool inserted = false;
+                for (std::size_t k = 0; k + 1 < Q.size(); ++k)
+                {
+                    if (sigma[k] < K * settings_.lambdaMin)
+                    {
+                        // Too close to a singularity: keep the validated prefix only.
+                        Q.resize(k + 1);
+                        sigma.resize(k + 1);
+                        satisfied.resize(k + 1);
+                        endKept = false;
+                        break;
+                    }
+                    const double dist = tangentDistance(Q[k], Q[k + 1]);
+                    if (sigma[k] + sigma[k + 1] <= K * dist)  // open balls: touching is not covering
+                    {
+                        space_->interpolate(Q[k], Q[k + 1], std::min(1.0, sigma[k] / (K * dist)), q);
+                        Q.insert(Q.begin() + k + 1, q);
+                        sigma.insert(sigma.begin() + k + 1, solver_.sigma(q));
+                        satisfied.insert(satisfied.begin() + k + 1, solver_.isSatisfied(q));
+                        repeat = inserted = true;
+                        if (Q.size() > maxPoints)
+                        {
+                            Q.pop_back();
+                            sigma.pop_back();
+                            satisfied.pop_back();
+                            endKept = false;
+                        }
+                        ++k;  // the new pair (q, q_{k+1}) is examined next sweep
+                    }
+                }
+                if (!endKept)
+                    break;  // qe was dropped (singular IP or too many IPs): the path is refused, keep the prefix
+                if (inserted)
+                    sweepsWithoutInsertion = 0;
+                else if (repeat && ++sweepsWithoutInsertion > settings_.reductionIterations)
+                    break;  // local minimum of the error: give up
+            }
+            // Keep the prefix of satisfied IPs whose continuity balls overlap.
+            std::size_t valid = 1;
+            while (valid < Q.size() && satisfied[valid] &&
+                   sigma[valid - 1] + sigma[valid] > K * tangentDistance(Q[valid - 1], Q[valid]))
+                ++valid;
+            const bool complete = endKept && valid == Q.size();
+            Q.resize(valid);
+            (void)tolerance;
+            return complete;
+        }
+
+        // ------------------------------------------------------------------ Recursive Hermite (Hauser 2013)
+        Eigen::MatrixXd RecursiveHermiteProjector::tangentBasis(const Eigen::VectorXd &q)
+        {
+            // Projector onto the null space of the constraint Jacobian at q.
+            const int nv = space_->nv();
+            Eigen::MatrixXd J(solver_.constraints().rows(), nv);
+            Eigen::VectorXd e(solver_.constraints().rows());
+            Eigen::Ref<Eigen::MatrixXd> Jref(J);
+            solver_.constraints().error(q, solver_.workspace(), e, &Jref);
+            Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(J);
+            return Eigen::MatrixXd::Identity(nv, nv) - cod.pseudoInverse() * J;
+        }
+
+        bool RecursiveHermiteProjector::recurse(const Eigen::VectorXd &a, const Eigen::VectorXd &b,
+                                                const Eigen::VectorXd &ta, const Eigen::VectorXd &tb, int depth,
+                                                std::vector<Eigen::VectorXd> &out)
+        {
+            const double d = tangentDistance(a, b);
+            if (d <= settings_.hermiteStep)
+            {
+                out.push_back(b);
+                return true;
+            }
+            if (depth > settings_.hermiteMaxDepth)
+                return false;
+            // Middle of the cubic Hermite curve a → b with end tangents ta, tb (in the tangent space at a).
+            Eigen::VectorXd ab(space_->nv());
+            space_->difference(a, b, ab);
+            const Eigen::VectorXd mid = 0.5 * ab + 0.125 * (ta - tb);
+            Eigen::VectorXd m(space_->nq());
+            space_->integrate(a, mid, m);
+            if (!projectPoint(m))
+                return false;
+            // The projected middle must shorten both halves: otherwise the path stretches (a jump).
+            const double c = 0.75;
+            if (tangentDistance(a, m) > c * d || tangentDistance(m, b) > c * d)
+                return false;
+            const Eigen::MatrixXd N = tangentBasis(m);
+            const Eigen::VectorXd tm = N * ab;  // the chord direction, on the tangent space at m
+            if (!recurse(a, m, 0.5 * ta, 0.5 * tm, depth + 1, out))
+                return false;
+            return recurse(m, b, 0.5 * tm, 0.5 * tb, depth + 1, out);
+        }
+
+        bool RecursiveHermiteProjector::doProject(const Eigen::Ref<const Eigen::VectorXd> &q0,
+                                                  const Eigen::Ref<const Eigen::VectorXd> &qeIn, PathProjection &result)
+        {
+            Eigen::VectorXd a = q0, b = qeIn;
+            result.points.push_back(a);
+            if (!solver_.isSatisfied(b) && !projectPoint(b))
+                return false;
+            Eigen::VectorXd ab(space_->nv());
+            space_->difference(a, b, ab);
+            const Eigen::VectorXd ta = tangentBasis(a) * ab, tb = tangentBasis(b) * ab;
+            return recurse(a, b, ta, tb, 0, result.points);
+        }
+
+        PathProjectorPtr makeProjector(ProjectorType type, std::shared_ptr<const model::ConfigurationSpace> space,
+                                       constraints::ConstraintSet constraints, ProjectorSettings settings,
+                                       constraints::SolverSettings solverSettings)
+        {
+            switch (type)
+            {
+                case ProjectorType::Pointwise:
+                    return std::make_shared<PointwiseProjector>(std::move(space), std::move(constraints), settings,
+                                                                solverSettings);
+                case ProjectorType::Progressive:
+                    return std::make_shared<ProgressiveProjector>(std::move(space), std::move(constraints), settings,
+                                                                  solverSettings);
+                case ProjectorType::Global:
+                    return std::make_shared<GlobalProjector>(std::move(space), std::move(constraints), settings,
+                                                             solverSettings);
+                case ProjectorType::RecursiveHermite:
+                    return std::make_shared<RecursiveHermiteProjector>(std::move(space), std::move(constraints),
+                                                                       settings, solverSettings);
+            }
+            throw std::invalid_argument("makeProjector: unknown projector type");
+        }
+    }  // namespace projection
+}  // namespace ompl_manip

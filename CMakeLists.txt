@@ -55,7 +55,9 @@ set(OMPL_MANIP_SOURCES
   src/constraints/OmplConstraint.cpp
   src/projection/PathProjector.cpp
   src/spaces/ConfigurationStateSpace.cpp
+  src/spaces/FoliatedStateSpace.cpp
   src/spaces/CollisionValidityChecker.cpp
+  src/planners/ContinuousRRT.cpp
   src/spaces/ContinuousProjectedStateSpace.cpp
 )
 add_library(ompl_manip SHARED ${OMPL_MANIP_SOURCES})

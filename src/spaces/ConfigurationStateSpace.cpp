@@ -151,12 +151,13 @@ namespace ompl_manip
 
         void ConfigurationStateSpace::serialize(void *serialization, const ompl::base::State *state) const
         {
-            std::memcpy(serialization, state->as<StateType>()->values, getSerializationLength());
+            // Not getSerializationLength(): derived spaces append their own fields after q.
+            std::memcpy(serialization, state->as<StateType>()->values, sizeof(double) * space_->nq());
         }
 
         void ConfigurationStateSpace::deserialize(ompl::base::State *state, const void *serialization) const
         {
-            std::memcpy(state->as<StateType>()->values, serialization, getSerializationLength());
+            std::memcpy(state->as<StateType>()->values, serialization, sizeof(double) * space_->nq());
         }
 
         bool ConfigurationStateSpace::equalStates(const ompl::base::State *state1, const ompl::base::State *state2) const

@@ -1,0 +1,164 @@
+/* ompl_manip — FoliatedStateSpace: a leaf of a foliated constrained space, as an OMPL state space.
+ *
+ * The ambient space is a model::ConfigurationSpace (revolute, prismatic,
+ * SO(2), planar and SO(3)/SE(3) joints alike — what ProjectedStateSpace,
+ * whose ambient space must be R^n, cannot do). A ConstraintSet with its
+ * right-hand sides (the leaf) defines the manifold; states satisfy it:
+ * sampling projects, interpolation follows the continuous projection of the
+ * straight path (a PathProjector, Progressive by default), and
+ * FoliatedMotionValidator checks motions through the projector and the
+ * collision layer. Each state also carries the constraint-graph state and
+ * the leaf index that Manipulation-RRT uses (-1 when unused).
+ *
+ * Stock OMPL planners (RRTConnect, RRT, PRM, KPIECE1, …) plan on one leaf
+ * with it: set FoliatedMotionValidator on the SpaceInformation
+ * (FoliatedStateSpace::installMotionValidator(si)).
+ */
+#ifndef OMPL_MANIP_SPACES_FOLIATED_STATE_SPACE_
+#define OMPL_MANIP_SPACES_FOLIATED_STATE_SPACE_
+
+#include "ompl_manip/projection/PathProjector.h"
+#include "ompl_manip/spaces/ConfigurationStateSpace.h"
+#include "ompl_manip/util/WorkspacePool.h"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <atomic>
+
+namespace ompl_manip
+{
+    namespace spaces
+    {
+        OMPL_CLASS_FORWARD(FoliatedStateSpace);
+
+        class FoliatedStateSpace : public ConfigurationStateSpace
+        {
+        public:
+            class StateType : public ConfigurationStateSpace::StateType
+            {
+            public:
+                int graphState{-1};  ///< constraint-graph state (Manipulation-RRT), -1 if none
+                int leaf{-1};        ///< leaf index (Manipulation-RRT), -1 if none
+            };
+
+            FoliatedStateSpace(ConfigurationSpaceConstPtr space, constraints::ConstraintSet constraints,
+                               projection::ProjectorType projector = projection::ProjectorType::Progressive,
+                               projection::ProjectorSettings projectorSettings = projection::ProjectorSettings(),
+                               constraints::SolverSettings solverSettings = constraints::SolverSettings());
+
+            /** \brief The constraints and the current leaf (their right-hand sides). */
+            const constraints::ConstraintSet &constraints() const
+            {
+                return constraints_;
+            }
+            /** \brief Choose the leaf: the right-hand sides, or the leaf through q. Call before planning
+                (projectors made earlier are rebuilt). */
+            void setLeaf(const Eigen::Ref<const Eigen::VectorXd> &leaf);
+            void setLeafFromConfiguration(const Eigen::Ref<const Eigen::VectorXd> &q);
+
+            projection::ProjectorType projectorType() const
+            {
+                return projectorType_;
+            }
+            void setProjectorType(projection::ProjectorType type);
+            const projection::ProjectorSettings &projectorSettings() const
+            {
+                return projectorSettings_;
+            }
+            const constraints::SolverSettings &solverSettings() const
+            {
+                return solverSettings_;
+            }
+
+            /** \brief Project a configuration onto the leaf (true on success). */
+            bool project(Eigen::Ref<Eigen::VectorXd> q) const;
+            bool project(ompl::base::State *state) const;
+            /** \brief Whether the configuration satisfies the constraints within the solver tolerance. */
+            bool isSatisfied(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+            bool isSatisfied(const ompl::base::State *state) const;
+            /** \brief Continuous projection of the straight path from → to (IPs in result). */
+            bool projectPath(const Eigen::Ref<const Eigen::VectorXd> &from, const Eigen::Ref<const Eigen::VectorXd> &to,
+                             projection::PathProjection &result) const;
+            /** \brief The point at parameter t of the projected segment between two consecutive IPs. */
+            bool interpolateSegment(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                                    double t, Eigen::Ref<Eigen::VectorXd> out) const;
+
+            /** \brief Along the continuous projection of from → to (or of its validated prefix). */
+            void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
+                             ompl::base::State *state) const override;
+            void copyState(ompl::base::State *destination, const ompl::base::State *source) const override;
+            bool equalStates(const ompl::base::State *a, const ompl::base::State *b) const override;
+            ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
+            ompl::base::State *allocState() const override;
+            void freeState(ompl::base::State *state) const override;
+            void printState(const ompl::base::State *state, std::ostream &out) const override;
+            void printSettings(std::ostream &out) const override;
+            /** \brief Serialized as q, then graph state and leaf index. */
+            unsigned int getSerializationLength() const override;
+            void serialize(void *serialization, const ompl::base::State *state) const override;
+            void deserialize(ompl::base::State *state, const void *serialization) const override;
+
+            /** \brief Install the FoliatedMotionValidator on si (call before si->setup()). */
+            static void installMotionValidator(const ompl::base::SpaceInformationPtr &si);
+
+            /** \brief Statistics since construction. */
+            std::size_t pathProjections() const
+            {
+                return pathProjections_;
+            }
+            std::size_t pathProjectionFailures() const
+            {
+                return pathProjectionFailures_;
+            }
+
+        private:
+            using ProjectorPool = util::WorkspacePool<projection::PathProjector>;
+            void rebuildPool();
+
+            constraints::ConstraintSet constraints_;
+            projection::ProjectorType projectorType_;
+            projection::ProjectorSettings projectorSettings_;
+            constraints::SolverSettings solverSettings_;
+            std::shared_ptr<ProjectorPool> projectors_;
+            mutable std::atomic<std::size_t> pathProjections_{0}, pathProjectionFailures_{0};
+        };
+
+        /** \brief Samples uniformly in the ambient space and projects onto the leaf (retries a few
+            times when a projection fails). */
+        class FoliatedStateSampler : public ompl::base::StateSampler
+        {
+        public:
+            explicit FoliatedStateSampler(const FoliatedStateSpace *space);
+            void sampleUniform(ompl::base::State *state) override;
+            void sampleUniformNear(ompl::base::State *state, const ompl::base::State *near, double distance) override;
+            void sampleGaussian(ompl::base::State *state, const ompl::base::State *mean, double stdDev) override;
+
+        private:
+            const FoliatedStateSpace *foliated_;
+            ConfigurationStateSampler ambient_;
+            unsigned int attempts_{10};
+        };
+
+        /** \brief A motion is valid when its continuous projection reaches the target and every point
+            of the densified projected path (at the validity-checking resolution) is valid. */
+        class FoliatedMotionValidator : public ompl::base::MotionValidator
+        {
+        public:
+            explicit FoliatedMotionValidator(const ompl::base::SpaceInformationPtr &si);
+            explicit FoliatedMotionValidator(ompl::base::SpaceInformation *si);
+            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                             std::pair<ompl::base::State *, double> &lastValid) const override;
+
+        private:
+            /** \brief Walk the projected path; returns the parameter (fraction of its length) of the last
+                valid point and stores that point in lastValid (if not null). */
+            bool walk(const ompl::base::State *s1, const ompl::base::State *s2, ompl::base::State *lastValid,
+                      double *fraction) const;
+            const FoliatedStateSpace *space_;
+        };
+    }  // namespace spaces
+}  // namespace ompl_manip
+
+#endif

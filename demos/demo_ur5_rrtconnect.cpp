@@ -11,6 +11,7 @@
 #include <ompl_manip/spaces/CollisionValidityChecker.h>
 #include <ompl_manip/spaces/ConfigurationStateSpace.h>
 
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/RandomNumbers.h>
@@ -40,26 +41,20 @@ int main(int argc, char **argv)
     ompl::RNG::setSeed(seed);
 
     auto scene = demos::makeUr5TableScene(false);
-    auto cs = std::shared_ptr<const model::ConfigurationSpace>(scene.device, &scene.device->configurationSpace());
-    auto space = std::make_shared<spaces::ConfigurationStateSpace>(cs);
-    ompl::geometric::SimpleSetup ss(space);
-    auto checker = std::make_shared<spaces::CollisionValidityChecker>(ss.getSpaceInformation(), scene.collision);
-    ss.setStateValidityChecker(checker);
-    ss.getSpaceInformation()->setStateValidityCheckingResolution(0.005);
-
-    ompl::base::ScopedState<> start(space), goal(space);
-    space->setConfiguration(start.get(), scene.start);
-    space->setConfiguration(goal.get(), scene.goal);
-    for (auto *s : {start.get(), goal.get()})
+    auto setup = demos::makeSimpleSetup(scene);
+    auto &ss = *setup;
+    auto space = ss.getStateSpace()->as<spaces::ConfigurationStateSpace>();
+    auto checker = std::static_pointer_cast<spaces::CollisionValidityChecker>(ss.getStateValidityChecker());
+    for (auto *s : {ss.getProblemDefinition()->getStartState(0), ss.getGoal()->as<ompl::base::GoalState>()->getState()})
     {
         collision::CollisionReport report;
         if (!checker->isValid(s, report))
         {
-            std::cerr << "invalid " << (s == start.get() ? "start" : "goal") << ": " << report.message << "\n";
+            std::cerr << "invalid " << (s == ss.getProblemDefinition()->getStartState(0) ? "start" : "goal") << ": "
+                      << report.message << "\n";
             return 1;
         }
     }
-    ss.setStartAndGoalStates(start, goal);
     ss.setPlanner(std::make_shared<ompl::geometric::RRTConnect>(ss.getSpaceInformation()));
 
     const ompl::base::PlannerStatus status = ss.solve(timeLimit);

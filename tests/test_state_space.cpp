@@ -77,23 +77,17 @@ TEST(ConfigurationStateSpace, RRTConnectPlansTheUr5Demo)
 {
     ompl::RNG::setSeed(7);
     auto scene = demos::makeUr5TableScene(false);
-    auto cs = std::shared_ptr<const model::ConfigurationSpace>(scene.device, &scene.device->configurationSpace());
-    auto space = std::make_shared<spaces::ConfigurationStateSpace>(cs);
-    ompl::geometric::SimpleSetup ss(space);
-    auto checker = std::make_shared<spaces::CollisionValidityChecker>(ss.getSpaceInformation(), scene.collision);
-    ss.setStateValidityChecker(checker);
-    ss.getSpaceInformation()->setStateValidityCheckingResolution(0.005);
-    ompl::base::ScopedState<> start(space), goal(space);
-    space->setConfiguration(start.get(), scene.start);
-    space->setConfiguration(goal.get(), scene.goal);
-    ss.setStartAndGoalStates(start, goal);
+    auto setup = demos::makeSimpleSetup(scene);
+    auto &ss = *setup;
+    auto space = ss.getStateSpace()->as<spaces::ConfigurationStateSpace>();
+    const auto &cs = scene.device->configurationSpace();
     ss.setPlanner(std::make_shared<ompl::geometric::RRTConnect>(ss.getSpaceInformation()));
     ASSERT_EQ(ss.solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
 
     auto path = ss.getSolutionPath();
     ASSERT_GE(path.getStateCount(), 2u);
-    EXPECT_LT(cs->distance(space->configuration(path.getState(0)), scene.start), 1e-12);
-    EXPECT_LT(cs->distance(space->configuration(path.getState(path.getStateCount() - 1)), scene.goal), 1e-12);
+    EXPECT_LT(cs.distance(space->configuration(path.getState(0)), scene.start), 1e-12);
+    EXPECT_LT(cs.distance(space->configuration(path.getState(path.getStateCount() - 1)), scene.goal), 1e-12);
     // The straight start-goal motion is blocked by the pillar: the planner had to go around.
     collision::CollisionChecker validator(scene.collision);
     EXPECT_FALSE(validator.isPathValid(scene.start, scene.goal, 0.005));

@@ -1,5 +1,8 @@
 #include "DemoScenes.h"
 
+#include <ompl_manip/spaces/CollisionValidityChecker.h>
+#include <ompl_manip/spaces/ConfigurationStateSpace.h>
+
 #include <boost/math/constants/constants.hpp>
 
 namespace ompl_manip
@@ -66,6 +69,21 @@ namespace ompl_manip
                 placeBoxInGripper(s, s.goal);
             }
             return s;
+        }
+
+        ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Ur5TableScene &scene)
+        {
+            auto cs = std::shared_ptr<const model::ConfigurationSpace>(scene.device, &scene.device->configurationSpace());
+            auto space = std::make_shared<spaces::ConfigurationStateSpace>(cs);
+            auto ss = std::make_shared<ompl::geometric::SimpleSetup>(space);
+            ss->setStateValidityChecker(
+                std::make_shared<spaces::CollisionValidityChecker>(ss->getSpaceInformation(), scene.collision));
+            ss->getSpaceInformation()->setStateValidityCheckingResolution(0.005);
+            ompl::base::ScopedState<> start(space), goal(space);
+            space->setConfiguration(start.get(), scene.start);
+            space->setConfiguration(goal.get(), scene.goal);
+            ss->setStartAndGoalStates(start, goal);
+            return ss;
         }
 
         void placeBoxInGripper(const Ur5TableScene &scene, Eigen::Ref<Eigen::VectorXd> q)

@@ -6,6 +6,8 @@
 #include <ompl_manip/collision/CollisionScene.h>
 #include <ompl_manip/model/Device.h>
 
+#include <ompl/geometric/SimpleSetup.h>
+
 #include <string>
 
 namespace ompl_manip
@@ -30,6 +32,10 @@ namespace ompl_manip
             Eigen::VectorXd goal;   ///< arm right of the pillar
         };
         Ur5TableScene makeUr5TableScene(bool withHeldBox = false);
+
+        /** \brief An ompl::geometric::SimpleSetup on the scene's ConfigurationStateSpace with the
+            collision validity checker (resolution 0.005 of the extent) and the scene's start and goal. */
+        ompl::geometric::SimpleSetupPtr makeSimpleSetup(const Ur5TableScene &scene);
 
         /** \brief Set the floating box of the scene into the gripper (its centre at the grasp frame)
             for the arm joints already in q. */

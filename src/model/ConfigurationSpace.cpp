@@ -534,71 +534,51 @@ namespace ompl_manip
             normalize(q);
         }
 
-        void ConfigurationSpace::dIntegrateDv(ConstRef q, ConstRef v, MatrixRef J) const
+        template <typename RotationBlock>
+        void ConfigurationSpace::blockDiagonalJacobian(MatrixRef J, double sign, RotationBlock rotationBlock) const
         {
+            // Every group here is a product whose translation part and SO(2) part have (±) identity
+            // Jacobians; only SO(3) parts differ, given by rotationBlock(q offset, v offset).
             J.setZero();
             for (const auto &c : components_)
             {
                 const int nt = translationSize(c);
-                J.block(c.iv, c.iv, c.nv, c.nv).setIdentity();
+                J.block(c.iv, c.iv, c.nv, c.nv).diagonal().setConstant(sign);
                 if (c.type == ComponentType::SO3 || c.type == ComponentType::SE3)
                 {
-                    const int rv = c.iv + nt;
-                    J.block<3, 3>(rv, rv) = so3LeftJacobian(v.segment<3>(rv));
+                    const int rq = c.iq + rotationOffsetQ(c), rv = c.iv + nt;
+                    J.block<3, 3>(rv, rv) = rotationBlock(rq, rv);
                 }
             }
+        }
+
+        void ConfigurationSpace::dIntegrateDv(ConstRef q, ConstRef v, MatrixRef J) const
+        {
+            blockDiagonalJacobian(J, 1.0, [&](int, int rv) { return so3LeftJacobian(v.segment<3>(rv)); });
         }
 
         void ConfigurationSpace::dIntegrateDq(ConstRef q, ConstRef v, MatrixRef J) const
         {
-            J.setZero();
-            for (const auto &c : components_)
-            {
-                const int nt = translationSize(c);
-                J.block(c.iv, c.iv, c.nv, c.nv).setIdentity();
-                if (c.type == ComponentType::SO3 || c.type == ComponentType::SE3)
-                {
-                    // exp(v) exp(δ) R = exp(Ad_{exp(v)} δ) exp(v) R, and Ad of a rotation is the rotation.
-                    const int rv = c.iv + nt;
-                    J.block<3, 3>(rv, rv) = so3Exp(v.segment<3>(rv));
-                }
-            }
+            // exp(v) exp(δ) R = exp(Ad_{exp(v)} δ) exp(v) R, and Ad of a rotation is the rotation.
+            blockDiagonalJacobian(J, 1.0, [&](int, int rv) { return so3Exp(v.segment<3>(rv)); });
         }
 
         void ConfigurationSpace::dDifferenceDq1(ConstRef q0, ConstRef q1, MatrixRef J) const
         {
-            J.setZero();
-            for (const auto &c : components_)
-            {
-                const int nt = translationSize(c);
-                J.block(c.iv, c.iv, c.nv, c.nv).setIdentity();
-                if (c.type == ComponentType::SO3 || c.type == ComponentType::SE3)
-                {
-                    // log(exp(δ) R1 R0ᵀ) = ω + J_l⁻¹(ω) δ
-                    const int rq = c.iq + rotationOffsetQ(c), rv = c.iv + nt;
-                    const Eigen::Vector3d w = quaternionDifference(Eigen::Quaterniond(ConstQuatMap(q0.data() + rq)),
-                                                                   Eigen::Quaterniond(ConstQuatMap(q1.data() + rq)));
-                    J.block<3, 3>(rv, rv) = so3LeftJacobianInverse(w);
-                }
-            }
+            // log(exp(δ) R1 R0ᵀ) = ω + J_l⁻¹(ω) δ
+            blockDiagonalJacobian(J, 1.0, [&](int rq, int) {
+                return so3LeftJacobianInverse(quaternionDifference(Eigen::Quaterniond(ConstQuatMap(q0.data() + rq)),
+                                                                   Eigen::Quaterniond(ConstQuatMap(q1.data() + rq))));
+            });
         }
 
         void ConfigurationSpace::dDifferenceDq0(ConstRef q0, ConstRef q1, MatrixRef J) const
         {
-            J.setZero();
-            for (const auto &c : components_)
-            {
-                const int nt = translationSize(c);
-                J.block(c.iv, c.iv, c.nv, c.nv) = -Eigen::MatrixXd::Identity(c.nv, c.nv);
-                if (c.type == ComponentType::SO3 || c.type == ComponentType::SE3)
-                {
-                    // log(exp(ω) exp(-δ)) = ω - J_r⁻¹(ω) δ, with J_r⁻¹(ω) = J_l⁻¹(-ω)
-                    const int rq = c.iq + rotationOffsetQ(c), rv = c.iv + nt;
-                    const Eigen::Vector3d w = quaternionDifference(Eigen::Quaterniond(ConstQuatMap(q0.data() + rq)),
-                                                                   Eigen::Quaterniond(ConstQuatMap(q1.data() + rq)));
-                    J.block<3, 3>(rv, rv) = -so3LeftJacobianInverse(-w);
-                }
-            }
+            // log(exp(ω) exp(-δ)) = ω - J_r⁻¹(ω) δ, with J_r⁻¹(ω) = J_l⁻¹(-ω)
+            blockDiagonalJacobian(J, -1.0, [&](int rq, int) -> Eigen::Matrix3d {
+                return -so3LeftJacobianInverse(-quaternionDifference(Eigen::Quaterniond(ConstQuatMap(q0.data() + rq)),
+                                                                     Eigen::Quaterniond(ConstQuatMap(q1.data() + rq))));
+            });
         }
     }  // namespace model
 }  // namespace ompl_manip

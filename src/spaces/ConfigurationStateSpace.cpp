@@ -176,18 +176,29 @@ namespace ompl_manip
             return std::make_shared<ConfigurationStateSampler>(this);
         }
 
+        void ConfigurationStateSpace::allocValues(StateType *state) const
+        {
+            state->values = new double[space_->nq()];
+            space_->neutral(Map(state->values, space_->nq()));
+        }
+
+        void ConfigurationStateSpace::freeValues(StateType *state) const
+        {
+            delete[] state->values;
+            state->values = nullptr;
+        }
+
         ompl::base::State *ConfigurationStateSpace::allocState() const
         {
             auto *state = new StateType();
-            state->values = new double[space_->nq()];
-            space_->neutral(Map(state->values, space_->nq()));
+            allocValues(state);
             return state;
         }
 
         void ConfigurationStateSpace::freeState(ompl::base::State *state) const
         {
             auto *s = static_cast<StateType *>(state);
-            delete[] s->values;
+            freeValues(s);
             delete s;
         }
 

@@ -185,15 +185,14 @@ namespace ompl_manip
         ompl::base::State *FoliatedStateSpace::allocState() const
         {
             auto *state = new StateType();
-            state->values = new double[space_->nq()];
-            space_->neutral(Map(state->values, space_->nq()));
+            allocValues(state);
             return state;
         }
 
         void FoliatedStateSpace::freeState(ompl::base::State *state) const
         {
             auto *s = static_cast<StateType *>(state);
-            delete[] s->values;
+            freeValues(s);
             delete s;
         }
 

@@ -173,6 +173,8 @@ namespace ompl_manip
         private:
             std::size_t add(Component c);
             bool checkBounds(ConstRef q, double tolerance, std::string *why) const;
+            template <typename RotationBlock>
+            void blockDiagonalJacobian(MatrixRef J, double sign, RotationBlock rotationBlock) const;
 
             std::vector<Component> components_;
             int nq_{0};

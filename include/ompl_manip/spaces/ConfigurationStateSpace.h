@@ -95,6 +95,11 @@ namespace ompl_manip
             void registerProjections() override;
 
         protected:
+            /** \brief Give a newly allocated state its q (neutral configuration) / release it: for
+                derived spaces whose state types extend StateType. */
+            void allocValues(StateType *state) const;
+            void freeValues(StateType *state) const;
+
             ConfigurationSpaceConstPtr space_;
         };
     }  // namespace spaces

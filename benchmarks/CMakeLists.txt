@@ -6,3 +6,6 @@ target_link_libraries(bench_projection ompl_manip_demo_scenes)
 
 add_executable(bench_constrained_planning bench_constrained_planning.cpp problems/ConstrainedProblems.cpp)
 target_link_libraries(bench_constrained_planning ompl_manip_demo_scenes)
+
+add_executable(bench_path_projection bench_path_projection.cpp)
+target_link_libraries(bench_path_projection ompl_manip_demo_scenes)

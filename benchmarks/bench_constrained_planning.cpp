@@ -25,6 +25,9 @@
  *   "max chord violation REAL"       max ‖F‖ on the straight steps between them
  *   "largest step REAL"              longest step between consecutive densified states
  *   "branch jumps INTEGER"           steps longer than lambda * delta (jumps between branches)
+ *   "discontinuities INTEGER"        steps that do not refine: bisected 3 times with projected
+ *                                    midpoints, a half keeps > 3/4 of its parent (or a projection
+ *                                    fails): a jump between branches shorter than lambda * delta
  *   "unreached edges INTEGER"        solution edges whose geodesic stopped short
  *   "densified states INTEGER"
  * and, for ContinuousProjectedStateSpace, its counters "geodesics INTEGER",
@@ -134,6 +137,7 @@ namespace
         bool solved;
         double time;
         bool jump;
+        bool discontinuous;
         double violation;
     };
 
@@ -173,6 +177,7 @@ namespace
                                 property<int>(run, "approximate solution BOOLEAN", 0) == 0;
             RunRecord r{solved, property<double>(run, "time REAL", 0.0),
                         property<long>(run, "branch jumps INTEGER", 0) > 0,
+                        property<long>(run, "discontinuities INTEGER", 0) > 0,
                         property<double>(run, "max constraint violation REAL", 0.0)};
             s.runs.push_back(r);
             if (solved)
@@ -296,6 +301,7 @@ int main(int argc, char **argv)
                 run["max chord violation REAL"] = toString(q.maxChordViolation);
                 run["largest step REAL"] = toString(q.largestStep);
                 run["branch jumps INTEGER"] = std::to_string(q.jumps);
+                run["discontinuities INTEGER"] = std::to_string(q.discontinuities);
                 run["unreached edges INTEGER"] = std::to_string(q.unreachedEdges);
                 run["densified states INTEGER"] = std::to_string(q.states);
             });
@@ -332,43 +338,46 @@ int main(int argc, char **argv)
         std::cerr << "ompl_benchmark_statistics not found (Debian package ompl-demos): no database written\n";
 
     // The table.
-    std::cout << std::left << std::setw(14) << "problem" << std::setw(21) << "space" << std::right << std::setw(9)
+    std::cout << std::left << std::setw(14) << "problem" << std::setw(31) << "space" << std::right << std::setw(9)
               << "success" << std::setw(11) << "median s" << std::setw(12) << "max |F|" << std::setw(12)
-              << "chord |F|" << std::setw(11) << "max step" << std::setw(7) << "jumps" << std::setw(11) << "refused"
+              << "chord |F|" << std::setw(11) << "max step" << std::setw(7) << "jumps" << std::setw(9) << "discont" << std::setw(15) << "refused"
               << "\n";
     std::array<std::vector<double>, 2> times;
-    std::array<std::size_t, 2> solved = {0, 0}, total = {0, 0}, jumps = {0, 0};
+    std::array<std::size_t, 2> solved = {0, 0}, total = {0, 0}, jumps = {0, 0}, discontinuous = {0, 0};
     for (const auto &row : table)
         for (std::size_t k = 0; k < 2; ++k)
         {
             const Summary &s = row.second[k];
             std::vector<double> t;
-            std::size_t ok = 0, withJump = 0;
+            std::size_t ok = 0, withJump = 0, withDiscontinuity = 0;
             for (const RunRecord &r : s.runs)
             {
                 t.push_back(r.time);
                 ok += r.solved;
                 withJump += r.solved && r.jump;
+                withDiscontinuity += r.solved && r.discontinuous;
             }
             times[k].insert(times[k].end(), t.begin(), t.end());
             solved[k] += ok;
             total[k] += s.runs.size();
             jumps[k] += withJump;
+            discontinuous[k] += withDiscontinuity;
             std::ostringstream refused;
             if (k == 1)
                 refused << s.refused << "/" << s.geodesics;
             else
                 refused << "-";
-            std::cout << std::left << std::setw(14) << row.first << std::setw(21)
+            std::cout << std::left << std::setw(14) << row.first << std::setw(31)
                       << (std::string(kindName(SpaceKind(k))) + "StateSpace") << std::right << std::fixed
                       << std::setprecision(2) << std::setw(9) << (s.runs.empty() ? 0.0 : double(ok) / s.runs.size())
                       << std::setprecision(4) << std::setw(11) << median(t) << std::scientific << std::setprecision(2)
                       << std::setw(12) << s.maxViolation << std::setw(12) << s.maxChordViolation << std::fixed
                       << std::setprecision(4) << std::setw(11) << s.largestStep << std::setw(7) << withJump
-                      << std::setw(11) << refused.str() << "\n";
+                      << std::setw(9) << withDiscontinuity << std::setw(15) << refused.str() << "\n";
         }
     std::cout << "(success: fraction of runs with an exact solution; median s: solve time of every run; max |F|,\n"
                  " chord |F|, max step: over the densified solutions; jumps: runs with a step > lambda*delta;\n"
+                 " discont: runs with a step that does not refine (a jump shorter than lambda*delta);\n"
                  " refused: geodesics the projector refused / computed, over all runs)\n";
 
     auto fraction = [](std::size_t a, std::size_t b) { return b ? double(a) / double(b) : 0.0; };
@@ -376,7 +385,8 @@ int main(int argc, char **argv)
     json << std::setprecision(6) << "{\"ours_success\": " << fraction(solved[1], total[1])
          << ", \"ompl_success\": " << fraction(solved[0], total[0]) << ", \"ours_median_s\": " << median(times[1])
          << ", \"ompl_median_s\": " << median(times[0]) << ", \"ours_branch_jumps\": " << jumps[1]
-         << ", \"ompl_branch_jumps\": " << jumps[0] << ", \"runs\": " << runs << ", \"time_limit_s\": " << timeLimit
+         << ", \"ompl_branch_jumps\": " << jumps[0] << ", \"ours_discontinuities\": " << discontinuous[1]
+         << ", \"ompl_discontinuities\": " << discontinuous[0] << ", \"runs\": " << runs << ", \"time_limit_s\": " << timeLimit
          << ", \"problems\": " << problems.size() << "}";
     std::ofstream(out + "/bench_constrained_planning.json") << json.str() << "\n";
     std::cout << json.str() << std::endl;

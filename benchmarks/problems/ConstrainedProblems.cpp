@@ -227,13 +227,16 @@ namespace ompl_manip
 
         ConstrainedProblem planarChainProblem()
         {
-            // 5 links of 0.4 m; the tip on y = 1 slides from x ≈ -1.5 to x ≈ 1.5 over a disc just under
-            // the line (the chain has to bulge around it), two more discs under the arc.
+            // 5 links of 0.4 m; the tip on y = 1 slides from x ≈ -1.5 to x ≈ 1.5: the chain turns
+            // over from an arc leaning left to its mirror image, between a disc above the line (no
+            // reaching over) and two discs on either side under the arcs. (A disc between the base
+            // and the line, inside both arcs, would make the problem infeasible: the chain would
+            // have to pass through it to turn over.)
             const std::vector<double> lengths(5, 0.4);
             const double height = 1.0;
-            const std::vector<Disc> discs = {{0.0, 0.75, 0.15}, {-0.8, 0.4, 0.12}, {0.8, 0.4, 0.12}};
+            const std::vector<Disc> discs = {{0.0, 1.3, 0.2}, {-0.65, 0.45, 0.15}, {0.65, 0.45, 0.15}};
             ConstrainedProblem p;
-            p.name = "planar chain";
+            p.name = "planar_chain";
             p.makeAmbientSpace = boxSpace(Eigen::VectorXd::Constant(5, -pi), Eigen::VectorXd::Constant(5, pi));
             auto constraint = std::make_shared<ChainTipOnLineConstraint>(lengths, height);
             p.constraint = constraint;
@@ -291,7 +294,7 @@ namespace ompl_manip
             line.rightHandSideFromConfiguration(qRef);
 
             ConstrainedProblem p;
-            p.name = "ur5 welding";
+            p.name = "ur5_welding";
             Eigen::VectorXd low(cs->nq()), high(cs->nq());
             for (const model::Component &c : cs->components())
             {
@@ -318,6 +321,23 @@ namespace ompl_manip
             return p;
         }
 
+        namespace
+        {
+            /** Whether the step a → b survives `depth` bisections with projected midpoints. */
+            bool refines(const ob::Constraint &constraint, const Eigen::VectorXd &a, const Eigen::VectorXd &b, int depth)
+            {
+                const double length = (b - a).norm();
+                if (depth == 0 || length < 1e-9)
+                    return true;
+                Eigen::VectorXd m = 0.5 * (a + b);
+                if (!constraint.project(m) || !m.allFinite())
+                    return false;
+                if (std::max((m - a).norm(), (b - m).norm()) > 0.75 * length)
+                    return false;
+                return refines(constraint, a, m, depth - 1) && refines(constraint, m, b, depth - 1);
+            }
+        }  // namespace
+
         PathQuality measurePath(const ob::ConstrainedStateSpace &space, const ompl::geometric::PathGeometric &path,
                                 double stepBound)
         {
@@ -325,7 +345,7 @@ namespace ompl_manip
             const ob::Constraint &constraint = *space.getConstraint();
             Eigen::VectorXd f(constraint.getCoDimension()), x(space.getAmbientDimension());
             const Eigen::VectorXd *previous = nullptr;
-            Eigen::VectorXd last(space.getAmbientDimension());
+            Eigen::VectorXd last(space.getAmbientDimension()), current(space.getAmbientDimension());
             auto visit = [&](const Eigen::Ref<const Eigen::VectorXd> &state) {
                 constraint.function(state, f);
                 quality.maxViolation = std::max(quality.maxViolation, f.norm());
@@ -335,6 +355,9 @@ namespace ompl_manip
                     quality.largestStep = std::max(quality.largestStep, step);
                     if (step > stepBound)
                         ++quality.jumps;
+                    current = state;
+                    if (!refines(constraint, last, current, 3))
+                        ++quality.discontinuities;
                     for (int k = 1; k <= 4; ++k)
                     {
                         x = last + (state - last) * (k / 5.0);

@@ -33,7 +33,7 @@ namespace ompl_manip
         /** \brief Everything needed to set a constrained problem up on any ConstrainedStateSpace. */
         struct ConstrainedProblem
         {
-            std::string name;
+            std::string name;  ///< one word: ompl_benchmark_statistics keeps the last word of an experiment name
             /** \brief A fresh ambient space (constrained spaces rename theirs: one per space). */
             std::function<std::shared_ptr<ompl::base::RealVectorStateSpace>()> makeAmbientSpace;
             ompl::base::ConstraintPtr constraint;
@@ -85,13 +85,19 @@ namespace ompl_manip
             double maxChordViolation{0.0};  ///< max ‖F‖ at 4 points on each straight step between them
             double largestStep{0.0};        ///< longest step between consecutive densified states
             std::size_t jumps{0};           ///< steps longer than stepBound
+            /** Steps that refinement does not resolve: bisecting the step and projecting the midpoint
+                (the constraint's project()), recursively 3 times, some half keeps more than 3/4 of
+                its parent's length, or a projection fails. A continuous path refines into halves;
+                a jump between branches does not, however short. */
+            std::size_t discontinuities{0};
             std::size_t states{0};
             std::size_t unreachedEdges{0};  ///< solution edges whose geodesic did not reach the next state
         };
 
         /** \brief Densify the solution as PathGeometric::interpolate does on a ConstrainedSpaceInformation
             (every edge replaced by the space's geodesic, computed with interpolate = true; an edge whose
-            geodesic stops short continues straight to the next solution state) and measure it. */
+            geodesic stops short continues straight to the next solution state) and measure it.
+            Thread safety: that of the space's discreteGeodesic and the constraint's project(). */
         PathQuality measurePath(const ompl::base::ConstrainedStateSpace &space, const ompl::geometric::PathGeometric &path,
                                 double stepBound);
     }  // namespace benchmarks

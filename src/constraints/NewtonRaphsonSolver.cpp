@@ -59,8 +59,10 @@ namespace ompl_manip
             dq_.resize(nv);
             if (L > 0)
             {
-                gram_.resize(constraints_.rows(0), constraints_.rows(0));
-                llt_ = Eigen::LLT<Eigen::MatrixXd>(constraints_.rows(0));
+                // Sized by a first factorisation rather than by assigning LLT(n): a fresh LLT leaves its
+                // info field uninitialised and copying it is undefined (UBSan stops the sanitizer build).
+                gram_.setIdentity(constraints_.rows(0), constraints_.rows(0));
+                llt_.compute(gram_);
                 lambda_.resize(constraints_.rows(0));
             }
             step_.resize(nv);

@@ -18,19 +18,27 @@ namespace ompl_manip
         {
         }
 
+        const double *CollisionValidityChecker::values(const ompl::base::State *state) const
+        {
+            // Through the space: ConfigurationStateSpace states and the states of OMPL's constrained
+            // spaces over a contiguous ambient space (ProjectedStateSpace, our drop-in) alike.
+            const double *v = si_->getStateSpace()->getValueAddressAtIndex(const_cast<ompl::base::State *>(state), 0);
+            if (!v)
+                throw ompl::Exception("CollisionValidityChecker: the state space '" + si_->getStateSpace()->getName() +
+                                      "' does not expose its values");
+            return v;
+        }
+
         bool CollisionValidityChecker::isValid(const ompl::base::State *state) const
         {
             auto checker = checkers_.acquire();
-            return checker->isValid(
-                Eigen::Map<const Eigen::VectorXd>(state->as<ConfigurationStateSpace::StateType>()->values, nq_));
+            return checker->isValid(Eigen::Map<const Eigen::VectorXd>(values(state), nq_));
         }
 
         bool CollisionValidityChecker::isValid(const ompl::base::State *state, collision::CollisionReport &report) const
         {
             auto checker = checkers_.acquire();
-            return checker->isValid(
-                Eigen::Map<const Eigen::VectorXd>(state->as<ConfigurationStateSpace::StateType>()->values, nq_),
-                &report);
+            return checker->isValid(Eigen::Map<const Eigen::VectorXd>(values(state), nq_), &report);
         }
     }  // namespace spaces
 }  // namespace ompl_manip

@@ -39,6 +39,9 @@ namespace ompl_manip
               , projector(std::move(p))
               , q(s->getAmbientDimension())
               , previous(s->getAmbientDimension())
+              , emitted(s->getAmbientDimension())
+              , pending(s->getAmbientDimension())
+              , target(s->getAmbientDimension())
               , scratch(s->allocState())
             {
             }
@@ -53,7 +56,7 @@ namespace ompl_manip
             std::unique_ptr<projection::PathProjector> projector;
             projection::PathProjection projection;
             std::vector<double> cumulative;
-            Eigen::VectorXd q, previous;
+            Eigen::VectorXd q, previous, emitted, pending, target;
             ob::State *scratch;
         };
 
@@ -102,6 +105,7 @@ namespace ompl_manip
           : ob::ConstrainedStateSpace(ambientSpace, constraint)
         {
             setName("ContinuousProjected" + space_->getName());
+            projectorSettings_.maxPointsPerUnitLength = 0.0;  // automatic: DEFAULT_POINTS_PER_DELTA / delta
             if (constraint_->getAmbientDimension() != n_)
                 throw ompl::Exception("ContinuousProjectedStateSpace: the constraint takes " +
                                       std::to_string(constraint_->getAmbientDimension()) +
@@ -112,7 +116,6 @@ namespace ompl_manip
                 // Our own constraints: keep their functions (and analytic Lipschitz bounds) and solver settings.
                 constraintSet_ = adapter->constraints();
                 solverSettings_ = adapter->settings();
-                analyticConstraint_ = true;
             }
             else
             {
@@ -176,6 +179,7 @@ namespace ompl_manip
         std::unique_ptr<projection::PathProjector> ContinuousProjectedStateSpace::makeProjector() const
         {
             projection::ProjectorSettings settings = projectorSettings_;
+            settings.maxPointsPerUnitLength = maxPointsPerUnitLength();
             if (lipschitz_ > 0.0)
                 settings.lipschitz = lipschitz_;
             std::shared_ptr<const model::ConfigurationSpace> cs = configurationSpace_;
@@ -210,7 +214,14 @@ namespace ompl_manip
             const unsigned int levels = std::max(1u, constraintSet_.levels());
             s.tolerance = constraint_->getTolerance() / std::sqrt(static_cast<double>(levels));
             s.maxIterations = constraint_->getMaxIterations();
+            ws->projector->settings().maxPointsPerUnitLength = maxPointsPerUnitLength();  // delta may have changed
             return ws;
+        }
+
+        double ContinuousProjectedStateSpace::maxPointsPerUnitLength() const
+        {
+            return projectorSettings_.maxPointsPerUnitLength > 0.0 ? projectorSettings_.maxPointsPerUnitLength :
+                                                                     DEFAULT_POINTS_PER_DELTA / delta_;
         }
 
         void ContinuousProjectedStateSpace::setup()
@@ -339,7 +350,6 @@ namespace ompl_manip
             projection::PathProjector &projector = *ws->projector;
             std::vector<Eigen::VectorXd> &points = ws->projection.points;
             const bool certified = projector.project(a, b, ws->projection);
-            bool refused = !certified;
             if (points.empty())
             {
                 // `from` does not satisfy the constraint: nothing to walk.
@@ -350,19 +360,43 @@ namespace ompl_manip
 
             const double stepBound = lambda_ * delta_;
             const double maxLength = lambda_ * distance * (1.0 + 1e-9) + 1e-12;
-            Eigen::VectorXd &q = ws->q;
-            Eigen::VectorXd &previous = ws->previous;
+            // The projected path is sampled into candidates (the IPs, and between two IPs farther than
+            // delta apart the projections of the straight segment between them); a candidate becomes a
+            // state of the geodesic (validity-checked, stored) when the next one would be more than
+            // delta from the last state: states are about delta apart even where IPs are denser.
+            Eigen::VectorXd &q = ws->q;                // the current candidate
+            Eigen::VectorXd &previous = ws->previous;  // the candidate before it
+            Eigen::VectorXd &emitted = ws->emitted;    // the last state of the geodesic
+            Eigen::VectorXd &pending = ws->pending;    // the last candidate, not a state yet
+            bool hasPending = false;
             previous = points.front();
+            emitted = points.front();
             auto *scratch = ws->scratch->as<StateType>();
             double total = 0.0, largest = 0.0;
-            bool stopped = false;
-            for (std::size_t i = 1; i < points.size() && !stopped; ++i)
+            enum class Stop
+            {
+                None,
+                Invalid,
+                Refused,
+                TooLong
+            } stop = Stop::None;
+            auto emit = [&](const Eigen::VectorXd &x) {
+                scratch->copy(x);
+                if (!interpolate && !si_->isValid(scratch))
+                    return false;
+                if (geodesic != nullptr)
+                    geodesic->push_back(cloneState(scratch));
+                largest = std::max(largest, cs.distance(emitted, x));
+                emitted = x;
+                return true;
+            };
+            for (std::size_t i = 1; i < points.size() && stop == Stop::None; ++i)
             {
                 const Eigen::VectorXd &A = points[i - 1];
                 const Eigen::VectorXd &B = points[i];
-                double dt = 1.0 / std::max(1.0, std::ceil(cs.distance(A, B) / delta_));
-                const double minDt = dt / static_cast<double>(1u << maxStepHalvings);
-                double t = 0.0;
+                const double nominalDt = 1.0 / std::max(1.0, std::ceil(cs.distance(A, B) / delta_));
+                const double minDt = nominalDt / static_cast<double>(1u << maxStepHalvings);
+                double dt = nominalDt, t = 0.0;
                 while (t < 1.0)
                 {
                     const double tn = 1.0 - t <= dt * (1.0 + 1e-9) ? 1.0 : t + dt;
@@ -371,43 +405,52 @@ namespace ompl_manip
                     else if (!projector.interpolate(A, B, tn, q))
                     {
                         // The certificate says this converges; numerically it did not: stop here.
-                        refused = stopped = true;
+                        stop = Stop::Refused;
                         break;
                     }
+                    // Consecutive candidates at most delta apart (the projection stretches the chord
+                    // a little): halve the parameter step; beyond lambda * delta after every halving the
+                    // segment is not continuous after all (a safety net, the certificate makes it rare).
                     const double step = cs.distance(previous, q);
+                    if (step > delta_ && dt > minDt)
+                    {
+                        dt *= 0.5;
+                        continue;
+                    }
                     if (step > stepBound)
                     {
-                        if (dt > minDt)
-                        {
-                            dt *= 0.5;
-                            continue;
-                        }
-                        refused = stopped = true;
+                        stop = Stop::Refused;
                         break;
                     }
+                    dt = std::min(nominalDt, 2.0 * dt);
                     total += step;
                     if (total > maxLength)
                     {
-                        stopped = true;
+                        stop = Stop::TooLong;
                         break;
                     }
-                    scratch->copy(q);
-                    if (!interpolate && !si_->isValid(scratch))
+                    if (hasPending && cs.distance(emitted, q) > delta_)
                     {
-                        stopped = true;
-                        break;
+                        hasPending = false;
+                        if (!emit(pending))
+                        {
+                            stop = Stop::Invalid;
+                            break;
+                        }
                     }
-                    if (geodesic != nullptr)
-                        geodesic->push_back(cloneState(scratch));
-                    largest = std::max(largest, step);
+                    pending = q;
+                    hasPending = true;
                     previous = q;
                     t = tn;
                 }
             }
-            if (refused)
+            // The last candidate reached (`to` itself when nothing stopped the walk).
+            if (stop != Stop::Invalid && hasPending && !emit(pending))
+                stop = Stop::Invalid;
+            if (!certified || stop == Stop::Refused)
                 ++refused_;
             recordStep(largest);
-            return endsAtTo && !stopped;
+            return endsAtTo && stop == Stop::None;
         }
 
         void ContinuousProjectedStateSpace::interpolate(const ob::State *from, const ob::State *to, double t,
@@ -415,46 +458,43 @@ namespace ompl_manip
         {
             const auto &a = vec(from);
             const auto &b = vec(to);
-            const double distance = configurationSpace_->distance(a, b);
+            const model::ConfigurationSpace &cs = *configurationSpace_;
+            const double distance = cs.distance(a, b);
             if (t <= 0.0 || distance == 0.0)
             {
                 copyState(state, from);
                 return;
             }
             WorkspaceHandle ws = acquire();
+            // Project the straight path only up to its point at t: planners ask for a short step toward
+            // a far sample, and the path beyond that point is not needed.
+            Eigen::VectorXd &target = ws->target;
+            if (t >= 1.0)
+                target = b;
+            else
+                cs.interpolate(a, b, t, target);
             std::vector<Eigen::VectorXd> &points = ws->projection.points;
-            ws->projector->project(a, b, ws->projection);
+            ws->projector->project(a, target, ws->projection);
             if (points.size() < 2)
             {
                 copyState(state, from);
                 return;
             }
-            std::vector<double> &cumulative = ws->cumulative;
-            truncateToLength(points, lambda_ * distance * (1.0 + 1e-9) + 1e-12, cumulative);
-            Eigen::VectorXd &q = ws->q;
-            const double target = std::min(t, 1.0) * cumulative.back();
-            std::size_t i = 1;
-            while (i + 1 < points.size() && cumulative[i] < target)
-                ++i;
-            const double length = cumulative[i] - cumulative[i - 1];
-            const double s = length > 0.0 ? (target - cumulative[i - 1]) / length : 1.0;
-            if (i >= points.size())
-                q = points.back();
-            else if (s >= 1.0)
-                q = points[i];
-            else if (s <= 0.0 || !ws->projector->interpolate(points[i - 1], points[i], s, q))
-                q = points[i - 1];
-            state->as<StateType>()->copy(q);
+            truncateToLength(points, lambda_ * cs.distance(a, target) * (1.0 + 1e-9) + 1e-12, ws->cumulative);
+            state->as<StateType>()->copy(points.back());
         }
 
         void ContinuousProjectedStateSpace::printSettings(std::ostream &out) const
         {
+            const char *source = projectorSettings_.lipschitz > 0.0            ? "set by the user" :
+                                 constraintSet_.lipschitzConstant() > 0.0 ? "analytic" :
+                                                                             "sampled estimate";
             out << "ContinuousProjectedStateSpace '" << getName() << "' (ambient dimension " << n_
                 << ", manifold dimension " << k_ << "): projector " << projection::projectorTypeName(projectorType_)
-                << ", Lipschitz constant " << lipschitz_ << (analyticConstraint_ ? " (analytic)" : " (from the constraint)")
-                << ", delta " << delta_ << ", lambda " << lambda_ << ", tolerance " << constraint_->getTolerance()
-                << ", max iterations " << constraint_->getMaxIterations() << ", constraints " << constraintSet_.describe()
-                << std::endl;
+                << ", Lipschitz constant " << lipschitz_ << " (" << source << "), at most "
+                << maxPointsPerUnitLength() << " interpolation points per unit length, delta " << delta_ << ", lambda "
+                << lambda_ << ", tolerance " << constraint_->getTolerance() << ", max iterations "
+                << constraint_->getMaxIterations() << ", constraints " << constraintSet_.describe() << std::endl;
         }
     }  // namespace spaces
 }  // namespace ompl_manip

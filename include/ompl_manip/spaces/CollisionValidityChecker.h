@@ -14,8 +14,9 @@ namespace ompl_manip
         OMPL_CLASS_FORWARD(CollisionValidityChecker);
 
         /** \brief A state is valid when its configuration is within bounds and collision-free.
-            Works on any state space whose states are ConfigurationStateSpace states (the
-            constrained spaces derive from it). Safe to call from several threads. */
+            Works on any state space whose values are the device configuration, contiguous
+            (ConfigurationStateSpace, FoliatedStateSpace, and OMPL's constrained spaces over a
+            RealVectorStateSpace). Safe to call from several threads. */
         class CollisionValidityChecker : public ompl::base::StateValidityChecker
         {
         public:
@@ -31,6 +32,8 @@ namespace ompl_manip
             }
 
         private:
+            /** \brief The configuration of a state: its first nq values, contiguous. */
+            const double *values(const ompl::base::State *state) const;
             collision::CollisionSceneConstPtr scene_;
             util::WorkspacePool<collision::CollisionChecker> checkers_;
             int nq_;

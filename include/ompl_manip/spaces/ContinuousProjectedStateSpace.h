@@ -74,6 +74,15 @@ namespace ompl_manip
         class ContinuousProjectedStateSpace : public ompl::base::ConstrainedStateSpace
         {
         public:
+            /** \brief Interpolation points per delta of path length the projector may create before it
+                gives up, when ProjectorSettings::maxPointsPerUnitLength is not positive (the default
+                here): N_max = DEFAULT_POINTS_PER_DELTA / delta, 200 per unit at OMPL's delta = 0.05.
+                The thesis's N_max = 20 suits its Lipschitz constants; with the Appendix A bound of
+                an arm (K ≈ 8.5 for the UR5 gripper pose, σ_r ≈ 0.1) the continuity radius σ_r / K is
+                about 0.01, far below 1 / 20. The geodesic is validated every delta whatever the IP
+                density, so this caps the projector's work at 10 IPs per validated state. */
+            static constexpr double DEFAULT_POINTS_PER_DELTA = 10.0;
+
             /** \brief Same arguments as ompl::base::ProjectedStateSpace. Throws ompl::Exception if the
                 ambient space is not a vector space or does not match the constraint. */
             ContinuousProjectedStateSpace(const ompl::base::StateSpacePtr &ambientSpace,
@@ -87,22 +96,27 @@ namespace ompl_manip
             ompl::base::StateSamplerPtr allocStateSampler() const override;
 
             /** \brief Project the straight path from → to with the path projector, then walk its
-                interpolation points, inserting the projections of the straight segment between two
-                consecutive IPs so that consecutive states are at most about delta apart. Every state
-                after `from` is checked with the SpaceInformation's validity checker unless
-                `interpolate` is true; the walk stops at the first invalid state, at a step longer
-                than lambda * delta (a safety net: the certificate makes it rare), or when the length
-                exceeds lambda * distance(from, to). `from` must satisfy the constraint. If geodesic
-                is not null it receives a copy of `from`, the intermediate states and the last state
-                reached (a copy of `to` if reached); the caller frees them. Returns whether `to` was
-                reached: the projector certified the whole path, `to` satisfies the constraint, and
-                nothing stopped the walk. */
+                interpolation points (IPs): between two IPs farther than delta apart, the projections of
+                the straight segment between them (PathProjector::interpolate, continuous by the
+                certificate) are inserted, and where IPs are closer than delta only some become states,
+                so that consecutive states are at most delta apart. (A sampled step longer than delta
+                even after halving the parameter step ten times is accepted up to lambda * delta and
+                refused beyond: a safety net the certificate makes moot.) Every state after `from` is
+                checked with the SpaceInformation's validity checker unless `interpolate` is true; the
+                walk stops before the first invalid state, or when the length exceeds
+                lambda * distance(from, to). `from` must satisfy the constraint. If geodesic is not null
+                it receives a copy of `from`, the intermediate states and the last state reached (a copy
+                of `to` if reached); the caller frees them. Returns whether `to` was reached: the
+                projector certified the whole path, `to` satisfies the constraint, and nothing stopped
+                the walk. */
             bool discreteGeodesic(const ompl::base::State *from, const ompl::base::State *to, bool interpolate = false,
                                   std::vector<ompl::base::State *> *geodesic = nullptr) const override;
 
-            /** \brief The state at fraction t of the length of the path discreteGeodesic(from, to, true)
-                reaches (measured along its interpolation points): t = 0 is `from`, t = 1 the last
-                state reached. Computed from the interpolation points without building the geodesic. */
+            /** \brief A state around fraction t of the way from `from` to `to` on the manifold: the last
+                state reached by projecting the straight path from `from` to its point at t (the
+                projection of that point if the projector certifies the path). t = 0 is `from`; t = 1
+                is the last state discreteGeodesic(from, to, true) reaches. Projecting only up to t keeps
+                a planner's short step toward a far sample cheap. */
             void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                              ompl::base::State *state) const override;
 
@@ -134,7 +148,8 @@ namespace ompl_manip
                 return projectorType_;
             }
             /** \brief Projector parameters (N_max, λ_min, K, …). A non-positive lipschitz means "from the
-                constraints": the analytic bound of an OmplConstraint, else a sampled estimate. */
+                constraints": the analytic bound of an OmplConstraint, else a sampled estimate. A
+                non-positive maxPointsPerUnitLength (the default) means DEFAULT_POINTS_PER_DELTA / delta. */
             void setProjectorSettings(const projection::ProjectorSettings &settings);
             const projection::ProjectorSettings &getProjectorSettings() const
             {
@@ -205,6 +220,8 @@ namespace ompl_manip
                 and compute K. */
             void build();
             void resetPool();
+            /** \brief N_max in effect (automatic unless set). */
+            double maxPointsPerUnitLength() const;
             std::unique_ptr<projection::PathProjector> makeProjector() const;
             /** \brief A workspace whose solver has the constraint's current tolerance and iteration limit. */
             WorkspaceHandle acquire() const;
@@ -216,7 +233,6 @@ namespace ompl_manip
 
             std::shared_ptr<model::ConfigurationSpace> configurationSpace_;
             constraints::ConstraintSet constraintSet_;
-            bool analyticConstraint_{false};  ///< an OmplConstraint's own set (else an OmplFunction)
             projection::ProjectorType projectorType_{projection::ProjectorType::Progressive};
             projection::ProjectorSettings projectorSettings_;
             constraints::SolverSettings solverSettings_;

@@ -68,8 +68,6 @@ target_include_directories(ompl_manip PUBLIC
 target_link_libraries(ompl_manip PUBLIC
   ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${urdfdom_LIBRARIES}
   PRIVATE assimp::assimp tinyxml2::tinyxml2 yaml-cpp Boost::filesystem)
-target_compile_definitions(ompl_manip PUBLIC
-  OMPL_MANIP_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The demo scenes library is needed by benchmarks and tests too.
 if(TRUE)

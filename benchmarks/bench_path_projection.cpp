@@ -3,9 +3,9 @@
  * projection (RHP, Hauser 2013), each with its default ProjectorSettings (N_max = 20,
  * λ_min = 0.001, ε = 1e-4, 40 solver iterations) and the Lipschitz constant K given below.
  *
- *   bench_path_projection [--runs N] [--segments N] [--pairs N] [--seed S]
+ *   bench_path_projection [--runs N] [--passes N] [--segments N] [--pairs N] [--seed S]
  *
- * (defaults: 10 runs, 200 segments in (A), 60 pairs in (B), seed 7)
+ * (defaults: 10 runs, 3 passes, 200 segments in (A), 60 pairs in (B), seed 7)
  *
  * Quadratic problems (Table 2.1), every segment projected --runs times (default 10):
  *  - Circle x² + y² − 1 = 0 on [-1, 1]², K = 2√2 (the thesis's value): segments (1, 0) →
@@ -53,7 +53,14 @@
  *      every continuous projector must refuse (the robot's Parabola).
  * Sensitivity: Progressive and Global again on (A) and (B) with N_max = 40.
  *
- * Reported per method: t_avg / t_max per projection (every run timed alone, steady_clock),
+ * Timing: every projection is timed alone (steady_clock). A pass projects every segment --runs
+ * times; the whole pass is repeated --passes times and t_avg / t_max are those of the pass with
+ * the lowest average, which discounts preemption by other processes on a shared machine (one
+ * 4 ms scheduling hiccup among the Circle's 200 projections adds 20 us to their mean); t_med is
+ * the median over every pass. The answers (IPs, success) come from the first pass; every pass
+ * and run must give the same answer, else the row says "(runs disagree)".
+ *
+ * Reported per method: t_avg / t_max / t_med per projection,
  * N_ip = interpolation points other than the segment's end points (returned points − 2 on a
  * success, − 1 on a refusal), d_min / d_avg / d_max = distance between consecutive returned
  * points (mm for the quadratic problems, rad for the UR5), success and refusal rates, verified.
@@ -205,7 +212,8 @@ namespace
     /** What one method did on one set of segments. */
     struct Outcome
     {
-        std::vector<double> times;  // one per projection (segment × run), seconds
+        std::vector<double> times;     // the best pass: one per projection (segment × run), seconds
+        std::vector<double> allTimes;  // every pass
         double ipSum{0.0};
         std::size_t results{0}, successes{0};
         double dMin{std::numeric_limits<double>::infinity()}, dSum{0.0}, dMax{0.0};
@@ -224,6 +232,14 @@ namespace
         double tMax() const
         {
             return times.empty() ? 0.0 : *std::max_element(times.begin(), times.end());
+        }
+        double tMedian() const
+        {
+            if (allTimes.empty())
+                return 0.0;
+            std::vector<double> t = allTimes;
+            std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+            return t[t.size() / 2];
         }
         double nip() const
         {
@@ -264,39 +280,62 @@ namespace
         }
     };
 
+    int gPasses = 3;  // timing passes (--passes); t_avg is the lowest pass average
+
     Outcome run(projection::PathProjector &projector, const std::vector<Segment> &segments, int runs,
                 ContinuityOracle &oracle)
     {
         Outcome o;
         projection::PathProjection result;
         const auto &space = projector.space();
-        for (const auto &s : segments)
+        std::vector<double> pass;
+        double best = std::numeric_limits<double>::infinity();
+        for (int p = 0; p < gPasses; ++p)
         {
-            bool last = false;
-            for (int r = 0; r < runs; ++r)
+            pass.clear();
+            for (std::size_t k = 0; k < segments.size(); ++k)
             {
-                const auto t0 = Clock::now();
-                const bool ok = projector.project(s.q0, s.qe, result);
-                o.times.push_back(seconds(t0));
-                ++o.results;
-                o.successes += ok;
-                const double n = static_cast<double>(result.points.size());
-                o.ipSum += std::max(0.0, ok ? n - 2.0 : n - 1.0);
-                for (std::size_t i = 1; i < result.points.size(); ++i)
+                const Segment &s = segments[k];
+                bool last = false;
+                for (int r = 0; r < runs; ++r)
                 {
-                    const double d = space.distance(result.points[i - 1], result.points[i]);
-                    o.dMin = std::min(o.dMin, d);
-                    o.dMax = std::max(o.dMax, d);
-                    o.dSum += d;
-                    ++o.dCount;
+                    const auto t0 = Clock::now();
+                    const bool ok = projector.project(s.q0, s.qe, result);
+                    pass.push_back(seconds(t0));
+                    if ((r > 0 && ok != last) || (p > 0 && ok != static_cast<bool>(o.success[k])))
+                        o.consistent = false;
+                    last = ok;
+                    if (p > 0)
+                        continue;  // the statistics of the answers come from the first pass
+                    ++o.results;
+                    o.successes += ok;
+                    const double n = static_cast<double>(result.points.size());
+                    o.ipSum += std::max(0.0, ok ? n - 2.0 : n - 1.0);
+                    for (std::size_t i = 1; i < result.points.size(); ++i)
+                    {
+                        const double d = space.distance(result.points[i - 1], result.points[i]);
+                        o.dMin = std::min(o.dMin, d);
+                        o.dMax = std::max(o.dMax, d);
+                        o.dSum += d;
+                        ++o.dCount;
+                    }
                 }
-                if (r > 0 && ok != last)
-                    o.consistent = false;
-                last = ok;
+                if (p > 0)
+                    continue;
+                o.success.push_back(last);
+                if (last && oracle.verify(result.points))
+                    ++o.verified;
             }
-            o.success.push_back(last);
-            if (last && oracle.verify(result.points))
-                ++o.verified;
+            o.allTimes.insert(o.allTimes.end(), pass.begin(), pass.end());
+            double mean = 0.0;
+            for (double t : pass)
+                mean += t;
+            mean /= std::max<std::size_t>(1, pass.size());
+            if (mean < best)
+            {
+                best = mean;
+                o.times = pass;
+            }
         }
         return o;
     }
@@ -321,6 +360,7 @@ namespace
     {
         std::cout << "\n" << title << "\n"
                   << std::left << std::setw(12) << "method" << std::setw(22) << ("t_avg / t_max (" + timeUnit + ")")
+                  << std::setw(9) << "t_med"
                   << std::setw(8) << "N_ip" << std::setw(30) << ("d_min / d_avg / d_max (" + unit + ")")
                   << std::setw(9) << "success" << std::setw(9) << "refused" << std::setw(10) << "verified"
                   << (feasible ? "false negative" : "") << "\n";
@@ -332,7 +372,8 @@ namespace
             const std::string verified =
                 r.segmentSuccesses() ? fmt(r.verifiedRate()) + (r.falsePositives() ? "*" : "") : "-";
             std::cout << std::left << std::setw(12) << label(kMethods[m]) << std::setw(22)
-                      << (fmt(timeScale * r.tAvg()) + " / " + fmt(timeScale * r.tMax())) << std::setw(8)
+                      << (fmt(timeScale * r.tAvg()) + " / " + fmt(timeScale * r.tMax())) << std::setw(9)
+                      << fmt(timeScale * r.tMedian()) << std::setw(8)
                       << fmt(r.nip()) << std::setw(30) << d << std::setw(9) << fmt(r.successRate()) << std::setw(9)
                       << fmt(1.0 - r.successRate()) << std::setw(10) << verified;
             if (feasible)
@@ -497,13 +538,15 @@ int main(int argc, char **argv)
             runs = std::max(1, std::atoi(argv[++i]));
         else if (!std::strcmp(argv[i], "--segments") && i + 1 < argc)
             wanted = std::max(1ul, std::strtoul(argv[++i], nullptr, 10));
+        else if (!std::strcmp(argv[i], "--passes") && i + 1 < argc)
+            gPasses = std::max(1, std::atoi(argv[++i]));
         else if (!std::strcmp(argv[i], "--pairs") && i + 1 < argc)
             wantedPairs = std::max(1ul, std::strtoul(argv[++i], nullptr, 10));
         else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
             seed = std::strtoul(argv[++i], nullptr, 10);
         else
         {
-            std::cerr << "usage: " << argv[0] << " [--runs N] [--segments N] [--pairs N] [--seed S]\n";
+            std::cerr << "usage: " << argv[0] << " [--runs N] [--passes N] [--segments N] [--pairs N] [--seed S]\n";
             return 2;
         }
     }
@@ -578,6 +621,7 @@ int main(int argc, char **argv)
             const std::string k = std::string(q.first) + "_" + key(kMethods[m]);
             const Outcome &o = q.second[m];
             json << "\"" << k << "_us\": " << 1e6 * o.tAvg() << ", \"" << k << "_max_us\": " << 1e6 * o.tMax()
+                 << ", \"" << k << "_median_us\": " << 1e6 * o.tMedian()
                  << ", \"" << k << "_nip\": " << o.nip() << ", \"" << k << "_success\": " << o.successRate() << ", \""
                  << k << "_false_positives\": " << o.falsePositives() << ", ";
         }
@@ -719,7 +763,8 @@ int main(int argc, char **argv)
     {
         const std::string k = key(kMethods[m]);
         json << "\"ur5_" << k << "_ms\": " << 1e3 * A[m].tAvg() << ", \"ur5_" << k
-             << "_max_ms\": " << 1e3 * A[m].tMax() << ", \"ur5_" << k << "_nip\": " << A[m].nip() << ", \"ur5_" << k
+             << "_max_ms\": " << 1e3 * A[m].tMax() << ", \"ur5_" << k << "_median_ms\": " << 1e3 * A[m].tMedian()
+             << ", \"ur5_" << k << "_nip\": " << A[m].nip() << ", \"ur5_" << k
              << "_false_positives\": " << A[m].falsePositives();
         if (kMethods[m] != ProjectorType::Pointwise)
             json << ", \"ur5_" << k << "_false_negative\": " << A[m].falseNegative(all);
@@ -746,7 +791,7 @@ int main(int argc, char **argv)
     for (int m = 0; m < kMethodCount; ++m)
         json << "\"ur5_flip_" << key(kMethods[m]) << "_refused\": " << 1.0 - C[m].successRate() << ", ";
     json << "\"ur5_flip_all_detected\": " << (flipAllDetected ? "true" : "false") << ", \"ur5_K\": " << K
-         << ", \"runs\": " << runs << ", \"seed\": " << seed << ", \"seconds\": " << seconds(wallStart) << "}";
+         << ", \"runs\": " << runs << ", \"passes\": " << gPasses << ", \"seed\": " << seed << ", \"seconds\": " << seconds(wallStart) << "}";
     std::cout << "\n" << json.str() << std::endl;
     return 0;
 }

@@ -70,6 +70,7 @@ namespace ompl_manip
             N_.resize(nv, nv);
             A_.resize(0, nv);
             stacked_.resize(constraints_.rows(), nv);
+            stackedError_.resize(constraints_.rows());
             svd_ = Eigen::JacobiSVD<Eigen::MatrixXd, Eigen::HouseholderQRPreconditioner>(constraints_.rows(), nv);
         }
 
@@ -263,8 +264,7 @@ namespace ompl_manip
         double NewtonRaphsonSolver::sigma(const Eigen::Ref<const Eigen::VectorXd> &q)
         {
             Eigen::Ref<Eigen::MatrixXd> J(stacked_);
-            Eigen::VectorXd e(constraints_.rows());
-            constraints_.error(q, workspace_, e, &J);
+            constraints_.error(q, workspace_, stackedError_, &J);
             svd_.compute(stacked_);
             const auto &s = svd_.singularValues();
             rank_ = 0;

@@ -149,6 +149,7 @@ namespace ompl_manip
             Eigen::MatrixXd gram_;
             Eigen::LLT<Eigen::MatrixXd> llt_;
             Eigen::MatrixXd N_, A_, stacked_;
+            Eigen::VectorXd stackedError_;
             Eigen::JacobiSVD<Eigen::MatrixXd, Eigen::HouseholderQRPreconditioner> svd_;  // not the instantiation libompl uses (see sigma())
             unsigned int iterations_{0};
             double errorNorm_{0.0};

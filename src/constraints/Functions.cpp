@@ -174,12 +174,23 @@ namespace ompl_manip
         }
 
         // ---------------------------------------------------------------- RelativeTransformation
+        FramePairFunction::FramePairFunction(const std::string &name, model::DeviceConstPtr device, int frameA,
+                                             int frameB, model::ConfigurationSpace outputSpace)
+          : DeviceFunction(name, std::move(device), std::move(outputSpace)), frameA_(frameA), frameB_(frameB)
+        {
+            checkFrame(*device_, frameA, true, "function '" + name + "'");
+            checkFrame(*device_, frameB, false, "function '" + name + "'");
+        }
+
+        double FramePairFunction::analyticLipschitzConstant() const
+        {
+            return frameLipschitzBound(frameA_, frameB_);
+        }
+
         RelativeTransformation::RelativeTransformation(const std::string &name, model::DeviceConstPtr device,
                                                        int frameA, int frameB)
-          : DeviceFunction(name, std::move(device), se3Space()), frameA_(frameA), frameB_(frameB)
+          : FramePairFunction(name, std::move(device), frameA, frameB, se3Space())
         {
-            checkFrame(*device_, frameA, true, "RelativeTransformation '" + name + "'");
-            checkFrame(*device_, frameB, false, "RelativeTransformation '" + name + "'");
         }
 
         namespace
@@ -230,17 +241,10 @@ namespace ompl_manip
                 relativeJacobian(*device_, data, frameA_, frameB_, ws, true, true, *jacobian);
         }
 
-        double RelativeTransformation::analyticLipschitzConstant() const
-        {
-            return frameLipschitzBound(frameA_, frameB_);
-        }
-
         // ---------------------------------------------------------------- RelativePosition
         RelativePosition::RelativePosition(const std::string &name, model::DeviceConstPtr device, int frameA, int frameB)
-          : DeviceFunction(name, std::move(device), vectorSpace(3, "position")), frameA_(frameA), frameB_(frameB)
+          : FramePairFunction(name, std::move(device), frameA, frameB, vectorSpace(3, "position"))
         {
-            checkFrame(*device_, frameA, true, "RelativePosition '" + name + "'");
-            checkFrame(*device_, frameB, false, "RelativePosition '" + name + "'");
         }
 
         void RelativePosition::compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &ws,
@@ -253,18 +257,11 @@ namespace ompl_manip
                 relativeJacobian(*device_, data, frameA_, frameB_, ws, true, false, *jacobian);
         }
 
-        double RelativePosition::analyticLipschitzConstant() const
-        {
-            return frameLipschitzBound(frameA_, frameB_);
-        }
-
         // ---------------------------------------------------------------- RelativeOrientation
         RelativeOrientation::RelativeOrientation(const std::string &name, model::DeviceConstPtr device, int frameA,
                                                  int frameB)
-          : DeviceFunction(name, std::move(device), so3Space()), frameA_(frameA), frameB_(frameB)
+          : FramePairFunction(name, std::move(device), frameA, frameB, so3Space())
         {
-            checkFrame(*device_, frameA, true, "RelativeOrientation '" + name + "'");
-            checkFrame(*device_, frameB, false, "RelativeOrientation '" + name + "'");
         }
 
         void RelativeOrientation::compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &ws,
@@ -275,11 +272,6 @@ namespace ompl_manip
             value = Eigen::Quaterniond(R).coeffs();
             if (jacobian)
                 relativeJacobian(*device_, data, frameA_, frameB_, ws, false, true, *jacobian);
-        }
-
-        double RelativeOrientation::analyticLipschitzConstant() const
-        {
-            return frameLipschitzBound(frameA_, frameB_);
         }
 
         // ---------------------------------------------------------------- CenterOfMass

@@ -35,49 +35,52 @@ namespace ompl_manip
             model::DeviceConstPtr device_;
         };
 
+        /** \brief A function of the pose of frame B relative to frame A (-1: the world). */
+        class FramePairFunction : public DeviceFunction
+        {
+        public:
+            FramePairFunction(const std::string &name, model::DeviceConstPtr device, int frameA, int frameB,
+                              model::ConfigurationSpace outputSpace);
+            int frameA() const
+            {
+                return frameA_;
+            }
+            int frameB() const
+            {
+                return frameB_;
+            }
+
+        protected:
+            /** \brief Appendix A over the joints between the two frames. */
+            double analyticLipschitzConstant() const override;
+            int frameA_, frameB_;
+        };
+
         /** \brief Pose of frame B in frame A: value (p, q) ∈ R³ × SO(3). */
-        class RelativeTransformation : public DeviceFunction
+        class RelativeTransformation : public FramePairFunction
         {
         public:
             RelativeTransformation(const std::string &name, model::DeviceConstPtr device, int frameA, int frameB);
             void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
                          Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
-
-        protected:
-            double analyticLipschitzConstant() const override;
-
-        private:
-            int frameA_, frameB_;
         };
 
         /** \brief Position of frame B's origin in frame A: value in R³. */
-        class RelativePosition : public DeviceFunction
+        class RelativePosition : public FramePairFunction
         {
         public:
             RelativePosition(const std::string &name, model::DeviceConstPtr device, int frameA, int frameB);
             void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
                          Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
-
-        protected:
-            double analyticLipschitzConstant() const override;
-
-        private:
-            int frameA_, frameB_;
         };
 
         /** \brief Orientation of frame B in frame A: value in SO(3). */
-        class RelativeOrientation : public DeviceFunction
+        class RelativeOrientation : public FramePairFunction
         {
         public:
             RelativeOrientation(const std::string &name, model::DeviceConstPtr device, int frameA, int frameB);
             void compute(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace,
                          Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
-
-        protected:
-            double analyticLipschitzConstant() const override;
-
-        private:
-            int frameA_, frameB_;
         };
 
         /** \brief Centre of mass of the whole device in the world: value in R³. */

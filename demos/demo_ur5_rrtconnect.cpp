@@ -14,6 +14,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <cstdlib>
@@ -39,6 +40,7 @@ int main(int argc, char **argv)
         }
     }
     ompl::RNG::setSeed(seed);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // the path goes to stdout, OMPL's chatter would mix in
 
     auto scene = demos::makeUr5TableScene(false);
     auto setup = demos::makeSimpleSetup(scene);

@@ -11,6 +11,7 @@
  * Last line: {"fk_jacobian_ns": …, "collision_check_ns": …, …}
  */
 #include "DemoScenes.h"
+#include "common/BenchmarkTools.h"
 
 #include <ompl_manip/collision/CollisionChecker.h>
 
@@ -26,37 +27,12 @@
 using namespace ompl_manip;
 using Clock = std::chrono::steady_clock;
 
-namespace
-{
-    double median(std::vector<double> v)
-    {
-        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-        return v[v.size() / 2];
-    }
-    double percentile(std::vector<double> v, double p)
-    {
-        const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(p * v.size()));
-        std::nth_element(v.begin(), v.begin() + k, v.end());
-        return v[k];
-    }
-}  // namespace
-
 int main(int argc, char **argv)
 {
     std::size_t samples = 100000;
     unsigned long seed = 42;
-    for (int i = 1; i < argc; ++i)
-    {
-        if (!std::strcmp(argv[i], "--samples") && i + 1 < argc)
-            samples = std::strtoul(argv[++i], nullptr, 10);
-        else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
-            seed = std::strtoul(argv[++i], nullptr, 10);
-        else
-        {
-            std::cerr << "usage: " << argv[0] << " [--samples N] [--seed S]\n";
-            return 2;
-        }
-    }
+    if (!benchmarks::parseSamplesAndSeed(argc, argv, samples, seed))
+        return 2;
     ompl::RNG::setSeed(seed);
     ompl::RNG rng;
 
@@ -107,14 +83,14 @@ int main(int argc, char **argv)
             validTimes.push_back(checkTimes[i]);  // collision-free: every pair was examined
     }
 
-    const double fk = median(fkTimes), cc = median(checkTimes);
-    const double ccValid = validTimes.empty() ? 0.0 : median(validTimes);
+    const double fk = benchmarks::median(fkTimes), cc = benchmarks::median(checkTimes);
+    const double ccValid = validTimes.empty() ? 0.0 : benchmarks::median(validTimes);
     std::cout << "UR5-like arm, " << samples << " random configurations (seed " << seed << ")\n";
     std::cout << "  FK (" << device.frames().size() << " frames) + gripper Jacobian: median " << fk << " ns, p90 "
-              << percentile(fkTimes, 0.9) << " ns\n";
+              << benchmarks::percentile(fkTimes, 0.9) << " ns\n";
     std::cout << "  isValid (" << scene.collision->geometries().size() << " geometries, "
               << scene.collision->pairs().size() << " pairs): median " << cc << " ns, p90 "
-              << percentile(checkTimes, 0.9) << " ns; " << valid << " valid ("
+              << benchmarks::percentile(checkTimes, 0.9) << " ns; " << valid << " valid ("
               << 100.0 * valid / samples << " %), " << double(checker.narrowPhaseTests()) / samples
               << " narrow-phase tests per check\n";
     std::cout << "  isValid on the collision-free configurations only: median " << ccValid << " ns\n";

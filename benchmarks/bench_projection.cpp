@@ -14,6 +14,7 @@
  * Last line: {"sphere_ours_us", "sphere_ompl_us", "sphere_ours_success", …}
  */
 #include "DemoScenes.h"
+#include "common/BenchmarkTools.h"
 
 #include <ompl_manip/constraints/Functions.h>
 #include <ompl_manip/constraints/OmplConstraint.h>
@@ -31,13 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace
 {
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return 0.0;
-        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-        return v[v.size() / 2];
-    }
 
     struct Result
     {
@@ -77,7 +71,7 @@ namespace
             okOmpl += b && set.isSatisfied(x, ws, tolerance);
         }
         const double n = static_cast<double>(samples.size());
-        Result r{median(tOurs), median(tOmpl), okOurs / n, okOmpl / n, iterationsOurs / n};
+        Result r{benchmarks::median(tOurs), benchmarks::median(tOmpl), okOurs / n, okOmpl / n, iterationsOurs / n};
         std::cout << std::left << std::setw(10) << label << " ours: median " << std::setw(8) << r.ours_us
                   << " us, success " << std::setw(7) << r.ours_success << " (" << r.ours_iterations
                   << " iterations on average)   OMPL: median " << std::setw(8) << r.ompl_us << " us, success "
@@ -90,18 +84,8 @@ int main(int argc, char **argv)
 {
     std::size_t n = 10000;
     unsigned long seed = 3;
-    for (int i = 1; i < argc; ++i)
-    {
-        if (!std::strcmp(argv[i], "--samples") && i + 1 < argc)
-            n = std::strtoul(argv[++i], nullptr, 10);
-        else if (!std::strcmp(argv[i], "--seed") && i + 1 < argc)
-            seed = std::strtoul(argv[++i], nullptr, 10);
-        else
-        {
-            std::cerr << "usage: " << argv[0] << " [--samples N] [--seed S]\n";
-            return 2;
-        }
-    }
+    if (!benchmarks::parseSamplesAndSeed(argc, argv, n, seed))
+        return 2;
     ompl::RNG rng(seed);
     const double tolerance = 1e-4;       // OMPL's magic::CONSTRAINT_PROJECTION_TOLERANCE
     const unsigned int iterations = 50;  // OMPL's magic::CONSTRAINT_PROJECTION_MAX_ITERATIONS

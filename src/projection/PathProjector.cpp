@@ -156,7 +156,6 @@ namespace ompl_manip
                                         const Eigen::Ref<const Eigen::VectorXd> &qe, PathProjection &result)
         {
             const double K = lipschitzConstant();
-            const double tolerance = solver_.settings().tolerance;
             const double maxPoints = std::max(2.0, settings_.maxPointsPerUnitLength * tangentDistance(q0, qe));
             std::vector<Eigen::VectorXd> &Q = result.points;
             std::vector<double> sigma;
@@ -169,7 +168,7 @@ namespace ompl_manip
             satisfied.push_back(solver_.isSatisfied(qe));
             bool endKept = true;  // the last IP is (the projection of) qe
             unsigned int sweepsWithoutInsertion = 0;
-            Eigen::VectorXd e(solver_.constraints().rows()), q(space_->nq());
+            Eigen::VectorXd q(space_->nq());
 
             const unsigned int savedIterations = solver_.settings().maxIterations;
             bool repeat = true;
@@ -233,7 +232,6 @@ namespace ompl_manip
                 ++valid;
             const bool complete = endKept && valid == Q.size();
             Q.resize(valid);
-            (void)tolerance;
             return complete;
         }
 

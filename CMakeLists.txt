@@ -58,6 +58,10 @@ set(OMPL_MANIP_SOURCES
   src/spaces/FoliatedStateSpace.cpp
   src/spaces/CollisionValidityChecker.cpp
   src/planners/ContinuousRRT.cpp
+  src/planners/ManipulationPath.cpp
+  src/planners/MRRT.cpp
+  src/graph/ConstraintGraph.cpp
+  src/graph/GraphStateSpace.cpp
   src/spaces/ContinuousProjectedStateSpace.cpp
 )
 add_library(ompl_manip SHARED ${OMPL_MANIP_SOURCES})

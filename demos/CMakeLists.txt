@@ -1,5 +1,5 @@
 # Scenes shared by the demos, the benchmarks and the tests.
-add_library(ompl_manip_demo_scenes STATIC scenes/DemoScenes.cpp)
+add_library(ompl_manip_demo_scenes STATIC scenes/DemoScenes.cpp scenes/ManipulationProblems.cpp)
 target_include_directories(ompl_manip_demo_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 target_link_libraries(ompl_manip_demo_scenes PUBLIC ompl_manip)
 # Where the demo models are (demos, benchmarks and tests find demos/models through it).
@@ -7,3 +7,6 @@ target_compile_definitions(ompl_manip_demo_scenes PUBLIC OMPL_MANIP_SOURCE_DIR="
 
 add_executable(demo_ur5_rrtconnect demo_ur5_rrtconnect.cpp)
 target_link_libraries(demo_ur5_rrtconnect ompl_manip_demo_scenes)
+
+add_executable(demo_mrrt demo_mrrt.cpp)
+target_link_libraries(demo_mrrt ompl_manip_demo_scenes)

@@ -90,6 +90,15 @@ namespace ompl_manip
                                             ", expected " + std::to_string(space_->nq()));
             if (!solver_.isSatisfied(q0))
                 return false;
+            if (solver_.constraints().empty())
+            {
+                // Nothing to project onto: the straight path itself (bounds enforced at its end).
+                result.points.emplace_back(q0);
+                result.points.emplace_back(qe);
+                space_->enforceBounds(result.points.back());
+                result.success = true;
+                return true;
+            }
             result.success = doProject(q0, qe, result);
             return result.success;
         }

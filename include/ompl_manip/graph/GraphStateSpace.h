@@ -1,0 +1,134 @@
+/* ompl_manip — GraphStateSpace: a FoliatedStateSpace over a whole Graph of Constraint.
+ *
+ * Each state carries its graph state (FoliatedStateSpace::StateType::graphState).
+ * The sampler draws a graph state, then a configuration in it (uniform in the
+ * ambient space, projected onto the state's validation constraints). A motion
+ * between two states is valid only when a transition of the graph admits it
+ * (Def. 3.3): it leaves the first state's graph state, the second state lies in
+ * the transition's state on the same leaf, the continuous projection of the
+ * straight path reaches it, and the densified projected path is collision-free
+ * (GraphMotionValidator). Interpolation follows the same projected path.
+ *
+ * With it, stock OMPL planners (RRTConnect, …) run on manipulation problems:
+ * they are the baselines Manipulation-RRT is compared to. MRRT takes the graph
+ * from this space.
+ */
+#ifndef OMPL_MANIP_GRAPH_GRAPH_STATE_SPACE_
+#define OMPL_MANIP_GRAPH_GRAPH_STATE_SPACE_
+
+#include "ompl_manip/graph/ConstraintGraph.h"
+#include "ompl_manip/spaces/FoliatedStateSpace.h"
+
+namespace ompl_manip
+{
+    namespace graph
+    {
+        OMPL_CLASS_FORWARD(GraphStateSpace);
+
+        class GraphStateSpace : public spaces::FoliatedStateSpace
+        {
+        public:
+            using StateType = spaces::FoliatedStateSpace::StateType;
+
+            /** \brief The graph is validated here (std::invalid_argument on error). */
+            GraphStateSpace(ConstraintGraphConstPtr graph,
+                            projection::ProjectorType projector = projection::ProjectorType::Progressive,
+                            projection::ProjectorSettings projectorSettings = projection::ProjectorSettings(),
+                            constraints::SolverSettings solverSettings = constraints::SolverSettings());
+
+            const ConstraintGraph &graph() const
+            {
+                return *graph_;
+            }
+            const ConstraintGraphConstPtr &graphPtr() const
+            {
+                return graph_;
+            }
+
+            /** \brief The graph state of a state: its graphState if set, else the state of its configuration
+                by priority (-1 if none). */
+            int graphStateOf(const ompl::base::State *state) const;
+            /** \brief Set state->graphState from its configuration (returns it, -1 if no state contains it). */
+            int labelState(ompl::base::State *state) const;
+
+            /** \brief The transition admitting a motion from s1 to s2 by Def. 3.3 ignoring collisions and
+                continuity (origin, T.state, same leaf), preferring those that end in s2's graph state;
+                -1 if none. Chains are skipped (their sub-transitions are tried). */
+            int admittingTransition(const ompl::base::State *s1, const ompl::base::State *s2) const;
+
+            /** \brief Continuous projection of the straight path s1 → s2 along a transition (leaf from s1). */
+            bool projectAlong(int transition, const Eigen::Ref<const Eigen::VectorXd> &from,
+                              const Eigen::Ref<const Eigen::VectorXd> &to, projection::PathProjection &result) const;
+            /** \brief The point at t of the projected segment a → b of a transition (leaf from `leafFrom`). */
+            bool interpolateAlong(int transition, const Eigen::Ref<const Eigen::VectorXd> &leafFrom,
+                                  const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                                  double t, Eigen::Ref<Eigen::VectorXd> out) const;
+            /** \brief Project a configuration onto the validation constraints of a graph state. */
+            bool projectOntoState(int graphState, Eigen::Ref<Eigen::VectorXd> q) const;
+
+            void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
+                             ompl::base::State *state) const override;
+            ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
+            void printSettings(std::ostream &out) const override;
+
+            /** \brief Install the GraphMotionValidator on si (call before si->setup()). */
+            static void installMotionValidator(const ompl::base::SpaceInformationPtr &si);
+
+            /** \brief Per-thread solvers: one TransitionProjector per transition, one solver per state. */
+            struct Workspace
+            {
+                std::vector<std::unique_ptr<TransitionProjector>> transitions;
+                std::vector<std::unique_ptr<constraints::NewtonRaphsonSolver>> states;
+                constraints::FunctionWorkspace functions;
+            };
+            using WorkspacePool = util::WorkspacePool<Workspace>;
+            /** \brief A workspace of the pool (released when the handle goes out of scope). */
+            WorkspacePool::Handle workspace() const
+            {
+                return pool_->acquire();
+            }
+            /** \brief The projector of a transition inside a workspace (built on first use). */
+            TransitionProjector &transitionProjector(Workspace &ws, int transition) const;
+
+        private:
+            ConstraintGraphConstPtr graph_;
+            std::shared_ptr<WorkspacePool> pool_;
+        };
+
+        /** \brief Draws a graph state uniformly (every state, way-point states included), then a
+            configuration in it. */
+        class GraphStateSampler : public ompl::base::StateSampler
+        {
+        public:
+            explicit GraphStateSampler(const GraphStateSpace *space);
+            void sampleUniform(ompl::base::State *state) override;
+            void sampleUniformNear(ompl::base::State *state, const ompl::base::State *near, double distance) override;
+            void sampleGaussian(ompl::base::State *state, const ompl::base::State *mean, double stdDev) override;
+
+        private:
+            void finish(ompl::base::State *state, int graphState);
+            const GraphStateSpace *graphSpace_;
+            spaces::ConfigurationStateSampler ambient_;
+            unsigned int attempts_{10};
+        };
+
+        /** \brief A motion is valid when a transition admits it (GraphStateSpace::admittingTransition),
+            its continuous projection reaches the target and the densified path is collision-free. */
+        class GraphMotionValidator : public ompl::base::MotionValidator
+        {
+        public:
+            explicit GraphMotionValidator(const ompl::base::SpaceInformationPtr &si);
+            explicit GraphMotionValidator(ompl::base::SpaceInformation *si);
+            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                             std::pair<ompl::base::State *, double> &lastValid) const override;
+
+        private:
+            bool walk(const ompl::base::State *s1, const ompl::base::State *s2, ompl::base::State *lastValid,
+                      double *fraction) const;
+            const GraphStateSpace *space_;
+        };
+    }  // namespace graph
+}  // namespace ompl_manip
+
+#endif

@@ -1,0 +1,208 @@
+/* ompl_manip — Manipulation-RRT (thesis Alg. 3.1–3.3, Sec. 3.2.3, 3.4.2) as an OMPL planner.
+ *
+ * The state space is a graph::GraphStateSpace (the Graph of Constraint comes
+ * from it). The roadmap is rooted at the start and at every goal
+ * configuration. Each iteration draws one random configuration and, in every
+ * connected component, extends the nearest node along a transition of its
+ * graph state chosen by weight (Alg. 3.2): the random configuration is
+ * projected onto destination ∩ transition state ∩ leaf (for a
+ * crossed-foliation transition, also onto a leaf of the crossing foliation
+ * already reached by another component, Def. 3.7), the straight path to it is
+ * projected continuously onto the transition's state ∩ leaf, checked for
+ * collisions, and its longest valid prefix becomes an edge (admissible by
+ * Def. 3.4). A way-point transition runs its chain of sub-transitions in one
+ * extension, adding one node per intermediate state. The new nodes are then
+ * connected pairwise and to the nearest nodes of the other components
+ * (Alg. 3.3). The planner succeeds when the start and a goal share a
+ * component; the solution is a ManipulationPath (segments labelled by
+ * transition) and, as OMPL expects, its densified PathGeometric.
+ */
+#ifndef OMPL_MANIP_PLANNERS_MRRT_
+#define OMPL_MANIP_PLANNERS_MRRT_
+
+#include "ompl_manip/planners/ManipulationPath.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+
+#include <map>
+
+namespace ompl_manip
+{
+    namespace planners
+    {
+        OMPL_CLASS_FORWARD(MRRT);
+
+        /** \brief Counters of one transition over a solve() (Alg. 3.2 outcomes). */
+        struct TransitionStatistics
+        {
+            std::size_t attempts{0};                ///< extensions along it
+            std::size_t projectionFailures{0};      ///< the target projection failed (or no crossing leaf)
+            std::size_t pathProjectionFailures{0};  ///< the path projection stopped before the target
+            std::size_t collisions{0};              ///< the projected path collided (prefix kept)
+            std::size_t successes{0};               ///< reached the target collision-free
+            std::size_t connections{0};             ///< successful connections (Alg. 3.3) along it
+        };
+
+        /** \brief An edge of the roadmap as PlannerData sees it: the transition that admits it. */
+        class TransitionEdge : public ompl::base::PlannerDataEdge
+        {
+        public:
+            TransitionEdge() = default;
+            TransitionEdge(int transition, std::string name) : transition(transition), name(std::move(name))
+            {
+            }
+            ompl::base::PlannerDataEdge *clone() const override
+            {
+                return new TransitionEdge(*this);
+            }
+            int transition{-1};
+            std::string name;
+        };
+
+        class MRRT : public ompl::base::Planner
+        {
+        public:
+            explicit MRRT(const ompl::base::SpaceInformationPtr &si);
+            ~MRRT() override;
+
+            ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+            void clear() override;
+            void setup() override;
+            /** \brief Vertices tagged with their graph state, edges are TransitionEdge. */
+            void getPlannerData(ompl::base::PlannerData &data) const override;
+
+            /** \brief Longest extension (configuration-space distance); 0: unlimited (the thesis). */
+            void setRange(double range)
+            {
+                range_ = range;
+            }
+            double getRange() const
+            {
+                return range_;
+            }
+            /** \brief Use crossed-foliation transitions (when off, they are never chosen). */
+            void setCrossedFoliation(bool on)
+            {
+                crossedFoliation_ = on;
+            }
+            bool getCrossedFoliation() const
+            {
+                return crossedFoliation_;
+            }
+            /** \brief Nearest nodes of each other component a new node tries to connect to (Alg. 3.3 tries
+                the new nodes pairwise; this adds RRT-Connect's connection to the roadmap). */
+            void setConnectionAttempts(unsigned int n)
+            {
+                connectionAttempts_ = n;
+            }
+            unsigned int getConnectionAttempts() const
+            {
+                return connectionAttempts_;
+            }
+            /** \brief The path projector: "progressive", "global", "hermite", "pointwise". */
+            void setProjector(const std::string &name);
+            std::string getProjector() const;
+            /** \brief Override transition weights: "name=w;name=w" (names as in the graph). */
+            void setTransitionWeights(const std::string &spec);
+            std::string getTransitionWeights() const
+            {
+                return weightSpec_;
+            }
+
+            /** \brief Per-transition counters of the last solve() (indexed like the graph's transitions). */
+            const std::vector<TransitionStatistics> &transitionStatistics() const
+            {
+                return statistics_;
+            }
+            void printTransitionStatistics(std::ostream &out) const;
+            /** \brief The manipulation path of the last solution (null if none). */
+            const ManipulationPathPtr &manipulationPath() const
+            {
+                return solution_;
+            }
+            /** \brief Roadmap size and components. */
+            std::size_t nodeCount() const
+            {
+                return nodes_.size();
+            }
+            std::size_t componentCount() const;
+
+        private:
+            struct Component;
+            struct Edge;
+            struct Node
+            {
+                ompl::base::State *state{nullptr};
+                int graphState{-1};
+                Component *component{nullptr};
+                bool hidden{false};  // in a way-point state: not extended
+                bool start{false}, goal{false};
+                std::vector<Edge *> edges;
+            };
+            struct Edge
+            {
+                Node *from{nullptr}, *to{nullptr};
+                int transition{-1};
+                std::vector<Eigen::VectorXd> points;
+            };
+            struct Leaf
+            {
+                Eigen::VectorXd value;
+                Node *node;
+            };
+            struct Component
+            {
+                std::vector<Node *> nodes;
+                std::shared_ptr<ompl::NearestNeighbors<Node *>> nn;
+                std::map<int, std::vector<Leaf>> leaves;  // crossing transition -> reached leaves (Def. 3.7)
+                bool hasStart{false}, hasGoal{false};
+            };
+
+            Node *addNode(const Eigen::Ref<const Eigen::VectorXd> &q, int graphState, Component *component, bool hidden);
+            Component *newComponent();
+            void registerLeaves(Component *c, Node *n);
+            void addEdge(Node *from, Node *to, int transition, std::vector<Eigen::VectorXd> points);
+            void merge(Component *a, Component *b);
+            int chooseTransition(int graphState);
+            /** \brief Alg. 3.2 (and way-point chains); appends the new nodes. */
+            void extend(Node *near, int transition, const Eigen::VectorXd &qrand, std::vector<Node *> &added,
+                        const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief Alg. 3.3 between two nodes of different components; merges them on success. */
+            bool connect(Node *a, Node *b);
+            bool connectDirected(Node *a, Node *b);
+            /** \brief Truncate path (of transition projector tp) to its collision-free prefix. Returns true
+                when the whole path is valid. */
+            bool validPrefix(graph::TransitionProjector &tp, projection::PathProjection &path);
+            bool isValid(const Eigen::Ref<const Eigen::VectorXd> &q);
+            bool solutionFound();
+            void buildSolution();
+            void freeMemory();
+
+            const graph::GraphStateSpace *space_{nullptr};
+            graph::GraphStateSpacePtr spacePtr_;
+            double range_{0.0};
+            bool crossedFoliation_{true};
+            unsigned int connectionAttempts_{1};
+            projection::ProjectorType projector_{projection::ProjectorType::Progressive};
+            std::string weightSpec_;
+            std::vector<double> weights_;
+            std::vector<int> tracked_;  // crossing transitions whose leaves are recorded
+
+            std::vector<std::unique_ptr<graph::TransitionProjector>> projectors_;
+            constraints::FunctionWorkspace functions_;
+            ompl::base::StateSamplerPtr sampler_;
+            ompl::base::State *scratch_{nullptr};
+            std::vector<Node *> nodes_;
+            std::vector<Edge *> edges_;
+            std::vector<std::unique_ptr<Component>> components_;
+            std::vector<TransitionStatistics> statistics_;
+            std::vector<std::pair<Node *, Node *>> crossings_;  // new node, node of the targeted crossing leaf
+            ManipulationPathPtr solution_;
+            ompl::RNG rng_;
+        };
+    }  // namespace planners
+}  // namespace ompl_manip
+
+#endif

@@ -1,0 +1,761 @@
+#include "ompl_manip/planners/MRRT.h"
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/tools/config/SelfConfig.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <iomanip>
+#include <sstream>
+
+namespace ompl_manip
+{
+    namespace planners
+    {
+        MRRT::MRRT(const ompl::base::SpaceInformationPtr &si) : ompl::base::Planner(si, "MRRT")
+        {
+            specs_.recognizedGoal = ompl::base::GOAL_SAMPLEABLE_REGION;
+            specs_.multithreaded = false;
+            specs_.directed = false;
+            if (const auto *gs = dynamic_cast<const graph::GraphStateSpace *>(si->getStateSpace().get()))
+                projector_ = gs->projectorType();
+            Planner::declareParam<double>("range", this, &MRRT::setRange, &MRRT::getRange, "0.:0.1:100.");
+            Planner::declareParam<bool>("crossed_foliation", this, &MRRT::setCrossedFoliation,
+                                        &MRRT::getCrossedFoliation, "0,1");
+            Planner::declareParam<unsigned int>("connection_attempts", this, &MRRT::setConnectionAttempts,
+                                                &MRRT::getConnectionAttempts, "0:1:20");
+            Planner::declareParam<std::string>("projector", this, &MRRT::setProjector, &MRRT::getProjector,
+                                               "progressive,global,hermite,pointwise");
+            Planner::declareParam<std::string>("transition_weights", this, &MRRT::setTransitionWeights,
+                                               &MRRT::getTransitionWeights);
+        }
+
+        MRRT::~MRRT()
+        {
+            freeMemory();
+        }
+
+        void MRRT::setProjector(const std::string &name)
+        {
+            projector_ = projection::projectorTypeFromName(name);
+            projectors_.clear();
+        }
+
+        std::string MRRT::getProjector() const
+        {
+            return projection::projectorTypeName(projector_);
+        }
+
+        void MRRT::setTransitionWeights(const std::string &spec)
+        {
+            weightSpec_ = spec;
+            if (setup_)
+                setup();
+        }
+
+        void MRRT::setup()
+        {
+            Planner::setup();
+            space_ = dynamic_cast<const graph::GraphStateSpace *>(si_->getStateSpace().get());
+            if (!space_)
+                throw ompl::Exception(getName() + ": the state space must be an ompl_manip graph::GraphStateSpace");
+            spacePtr_ = std::dynamic_pointer_cast<graph::GraphStateSpace>(si_->getStateSpace());
+            const auto &g = space_->graph();
+            weights_.assign(g.transitionCount(), 0.0);
+            for (std::size_t t = 0; t < g.transitionCount(); ++t)
+                weights_[t] = g.transition(static_cast<int>(t)).weight;
+            // "name=w;name=w"
+            std::stringstream ss(weightSpec_);
+            std::string item;
+            while (std::getline(ss, item, ';'))
+            {
+                if (item.find_first_not_of(" \t") == std::string::npos)
+                    continue;
+                const auto eq = item.rfind('=');
+                if (eq == std::string::npos)
+                    throw ompl::Exception(getName() + ": transition_weights item '" + item + "' is not name=weight");
+                const std::string name = item.substr(0, eq);
+                const int t = g.findTransition(name);
+                if (t < 0)
+                    throw ompl::Exception(getName() + ": transition_weights names an unknown transition '" + name + "'");
+                double w = -1.0;
+                try
+                {
+                    w = std::stod(item.substr(eq + 1));
+                }
+                catch (const std::exception &)
+                {
+                }
+                if (!(w >= 0.0) || !std::isfinite(w))
+                    throw ompl::Exception(getName() + ": transition_weights gives '" + name + "' the weight '" +
+                                          item.substr(eq + 1) + "' (expected a finite number >= 0)");
+                weights_[static_cast<std::size_t>(t)] = w;
+            }
+            tracked_.clear();
+            for (std::size_t t = 0; t < g.transitionCount(); ++t)
+            {
+                const int c = g.transition(static_cast<int>(t)).crossing;
+                if (c >= 0 && std::find(tracked_.begin(), tracked_.end(), c) == tracked_.end())
+                    tracked_.push_back(c);
+            }
+            statistics_.assign(g.transitionCount(), TransitionStatistics());
+        }
+
+        void MRRT::freeMemory()
+        {
+            for (auto *n : nodes_)
+            {
+                si_->freeState(n->state);
+                delete n;
+            }
+            for (auto *e : edges_)
+                delete e;
+            nodes_.clear();
+            edges_.clear();
+            components_.clear();
+            if (scratch_)
+            {
+                si_->freeState(scratch_);
+                scratch_ = nullptr;
+            }
+        }
+
+        void MRRT::clear()
+        {
+            Planner::clear();
+            freeMemory();
+            sampler_.reset();
+            solution_.reset();
+            for (auto &s : statistics_)
+                s = TransitionStatistics();
+        }
+
+        std::size_t MRRT::componentCount() const
+        {
+            return components_.size();
+        }
+
+        MRRT::Component *MRRT::newComponent()
+        {
+            auto c = std::make_unique<Component>();
+            c->nn.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Node *>(this));
+            c->nn->setDistanceFunction([this](const Node *a, const Node *b) { return si_->distance(a->state, b->state); });
+            components_.push_back(std::move(c));
+            return components_.back().get();
+        }
+
+        MRRT::Node *MRRT::addNode(const Eigen::Ref<const Eigen::VectorXd> &q, int graphState, Component *component,
+                                  bool hidden)
+        {
+            auto *n = new Node;
+            n->state = si_->allocState();
+            space_->configuration(n->state) = q;
+            auto *s = n->state->as<graph::GraphStateSpace::StateType>();
+            s->graphState = graphState;
+            s->leaf = -1;
+            n->graphState = graphState;
+            n->component = component;
+            n->hidden = hidden;
+            nodes_.push_back(n);
+            component->nodes.push_back(n);
+            if (!hidden)
+                component->nn->add(n);
+            registerLeaves(component, n);
+            return n;
+        }
+
+        void MRRT::registerLeaves(Component *c, Node *n)
+        {
+            const auto &g = space_->graph();
+            const double tol = space_->solverSettings().tolerance;
+            const auto q = space_->configuration(n->state);
+            for (int t : tracked_)
+            {
+                if (!g.contains(g.transition(t).state, q, functions_, tol))
+                    continue;
+                Eigen::VectorXd leaf = g.leafOf(t, q, functions_);
+                auto &list = c->leaves[t];
+                bool known = false;
+                for (const auto &l : list)
+                    if ((l.value - leaf).norm() < 1e-2 && g.onLeaf(t, l.value, q, functions_, tol))
+                    {
+                        known = true;
+                        break;
+                    }
+                if (!known)
+                    list.push_back(Leaf{std::move(leaf), n});
+            }
+        }
+
+        void MRRT::addEdge(Node *from, Node *to, int transition, std::vector<Eigen::VectorXd> points)
+        {
+            auto *e = new Edge;
+            e->from = from;
+            e->to = to;
+            e->transition = transition;
+            e->points = std::move(points);
+            edges_.push_back(e);
+            from->edges.push_back(e);
+            to->edges.push_back(e);
+        }
+
+        void MRRT::merge(Component *a, Component *b)
+        {
+            if (a == b)
+                return;
+            if (a->nodes.size() < b->nodes.size())
+                std::swap(a, b);
+            for (auto *n : b->nodes)
+            {
+                n->component = a;
+                a->nodes.push_back(n);
+                if (!n->hidden)
+                    a->nn->add(n);
+            }
+            for (auto &kv : b->leaves)
+            {
+                auto &list = a->leaves[kv.first];
+                list.insert(list.end(), kv.second.begin(), kv.second.end());
+            }
+            a->hasStart = a->hasStart || b->hasStart;
+            a->hasGoal = a->hasGoal || b->hasGoal;
+            components_.erase(std::remove_if(components_.begin(), components_.end(),
+                                             [b](const std::unique_ptr<Component> &c) { return c.get() == b; }),
+                              components_.end());
+        }
+
+        int MRRT::chooseTransition(int graphState)
+        {
+            const auto &g = space_->graph();
+            double total = 0.0;
+            for (int t : g.state(graphState).outgoing)
+            {
+                const auto &T = g.transition(t);
+                if (T.internal || (T.isCrossedFoliation() && !crossedFoliation_))
+                    continue;
+                total += weights_[static_cast<std::size_t>(t)];
+            }
+            if (total <= 0.0)
+                return -1;
+            double r = rng_.uniform01() * total;
+            int last = -1;
+            for (int t : g.state(graphState).outgoing)
+            {
+                const auto &T = g.transition(t);
+                if (T.internal || (T.isCrossedFoliation() && !crossedFoliation_))
+                    continue;
+                const double w = weights_[static_cast<std::size_t>(t)];
+                if (w <= 0.0)
+                    continue;
+                last = t;
+                if (r < w)
+                    return t;
+                r -= w;
+            }
+            return last;
+        }
+
+        bool MRRT::isValid(const Eigen::Ref<const Eigen::VectorXd> &q)
+        {
+            space_->configuration(scratch_) = q;
+            return si_->isValid(scratch_);
+        }
+
+        bool MRRT::validPrefix(graph::TransitionProjector &tp, projection::PathProjection &path)
+        {
+            auto &P = path.points;
+            const auto &cs = space_->configurationSpace();
+            const double resolution = si_->getStateValidityCheckingResolution() * space_->getMaximumExtent();
+            Eigen::VectorXd q(cs.nq()), lastGood(cs.nq());
+            for (std::size_t i = 1; i < P.size(); ++i)
+            {
+                const double d = cs.distance(P[i - 1], P[i]);
+                const int steps = std::max(1, static_cast<int>(std::ceil(d / resolution)));
+                lastGood = P[i - 1];
+                for (int k = 1; k <= steps; ++k)
+                {
+                    bool ok;
+                    if (k == steps)
+                    {
+                        q = P[i];
+                        ok = isValid(q);
+                    }
+                    else
+                        ok = tp.pathProjector().interpolate(P[i - 1], P[i], static_cast<double>(k) / steps, q) && isValid(q);
+                    if (!ok)
+                    {
+                        // Keep the IPs before this segment, then a freshly certified piece up to the last
+                        // valid sample of the segment (the sample lies on the projected segment, but the
+                        // segment to it must carry its own certificate).
+                        std::vector<Eigen::VectorXd> kept(P.begin(), P.begin() + static_cast<std::ptrdiff_t>(i));
+                        if (k > 1)
+                        {
+                            projection::PathProjection piece;
+                            if (tp.projectPath(P[i - 1], lastGood, piece) && piece.points.size() >= 2)
+                            {
+                                bool pieceValid = true;
+                                for (std::size_t j = 1; j < piece.points.size() && pieceValid; ++j)
+                                {
+                                    const double dj = cs.distance(piece.points[j - 1], piece.points[j]);
+                                    const int sj = std::max(1, static_cast<int>(std::ceil(dj / resolution)));
+                                    for (int m = 1; m <= sj && pieceValid; ++m)
+                                        pieceValid = (m == sj ? (q = piece.points[j], true)
+                                                              : tp.pathProjector().interpolate(piece.points[j - 1],
+                                                                                               piece.points[j],
+                                                                                               static_cast<double>(m) / sj, q)) &&
+                                                     isValid(q);
+                                }
+                                if (pieceValid)
+                                    kept.insert(kept.end(), piece.points.begin() + 1, piece.points.end());
+                            }
+                        }
+                        P = std::move(kept);
+                        path.success = false;
+                        return false;
+                    }
+                    lastGood = q;
+                }
+            }
+            return true;
+        }
+
+        void MRRT::extend(Node *near, int transition, const Eigen::VectorXd &qrand, std::vector<Node *> &added,
+                          const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            const auto &g = space_->graph();
+            const auto &cs = space_->configurationSpace();
+            const auto &T = g.transition(transition);
+            auto &stats = statistics_[static_cast<std::size_t>(transition)];
+            ++stats.attempts;
+            const std::vector<int> steps = T.isWaypoint() ? T.chain : std::vector<int>{transition};
+            Node *current = near;
+            Node *partner = nullptr;  // crossed-foliation: the node whose leaf the extension targets
+            Eigen::VectorXd guess = qrand, qt(cs.nq()), goal(cs.nq());
+            projection::PathProjection path;
+            for (std::size_t idx = 0; idx < steps.size(); ++idx)
+            {
+                const int sub = steps[idx];
+                const auto &S = g.transition(sub);
+                auto &slot = projectors_[static_cast<std::size_t>(sub)];
+                if (!slot)
+                    slot = std::make_unique<graph::TransitionProjector>(g, sub, projector_, space_->projectorSettings(),
+                                                                        space_->solverSettings());
+                graph::TransitionProjector &tp = *slot;
+                const auto qc = space_->configuration(current->state);
+                tp.setLeafFrom(qc);
+                if (S.isCrossedFoliation())
+                {
+                    // A leaf of the crossing foliation reached by another component (Sec. 3.2.3).
+                    std::vector<const Leaf *> candidates;
+                    for (const auto &c : components_)
+                    {
+                        if (c.get() == current->component)
+                            continue;
+                        auto it = c->leaves.find(S.crossing);
+                        if (it != c->leaves.end())
+                            for (const auto &l : it->second)
+                                candidates.push_back(&l);
+                    }
+                    if (candidates.empty())
+                    {
+                        ++stats.projectionFailures;
+                        return;
+                    }
+                    const Leaf *l = candidates[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(candidates.size()) - 1))];
+                    tp.setCrossingLeafFrom(space_->configuration(l->node->state));
+                    partner = l->node;
+                }
+                qt = guess;
+                bool projected = tp.projectTarget(qt) == constraints::SolverStatus::Success;
+                if (projected && idx > 0 && cs.distance(qc, qt) < 1e-9)
+                {
+                    // The previous target already lies in this one: aim at the random configuration.
+                    qt = qrand;
+                    projected = tp.projectTarget(qt) == constraints::SolverStatus::Success;
+                }
+                if (!projected)
+                {
+                    ++stats.projectionFailures;
+                    return;
+                }
+                const double d = cs.distance(qc, qt);
+                if (d < 1e-9)
+                {
+                    // Already there: the current node is in the destination.
+                    if (current->hidden && !g.state(S.destination).waypoint)
+                    {
+                        current->hidden = false;
+                        current->graphState = S.destination;
+                        current->state->as<graph::GraphStateSpace::StateType>()->graphState = S.destination;
+                        current->component->nn->add(current);
+                    }
+                    guess = qt;
+                    continue;
+                }
+                const bool lastStep = idx + 1 == steps.size();
+                const bool truncated = lastStep && range_ > 0.0 && d > range_;
+                if (truncated)
+                    cs.interpolate(qc, qt, range_ / d, goal);
+                else
+                    goal = qt;
+                const bool projectedPath = tp.projectPath(qc, goal, path);
+                if (!projectedPath)
+                    ++stats.pathProjectionFailures;
+                const bool valid = path.points.size() >= 2 && validPrefix(tp, path);
+                if (!valid && path.points.size() >= 1)
+                    ++stats.collisions;
+                if (path.points.size() < 2 || cs.distance(path.points.front(), path.points.back()) < 1e-9)
+                    return;
+                const Eigen::VectorXd end = path.points.back();
+                const bool reached = projectedPath && valid && !truncated;
+                int gs;
+                if (reached)
+                    gs = g.state(S.destination).waypoint ? S.destination : g.stateOf(end, functions_, space_->solverSettings().tolerance);
+                else
+                    gs = g.state(S.state).waypoint ? S.state : g.stateOf(end, functions_, space_->solverSettings().tolerance);
+                if (gs < 0)
+                    gs = reached ? S.destination : S.state;
+                Node *node = addNode(end, gs, current->component, g.state(gs).waypoint);
+                addEdge(current, node, sub, std::move(path.points));
+                added.push_back(node);
+                if (partner && reached)
+                    crossings_.emplace_back(node, partner);
+                if (!reached || ptc)
+                    return;
+                current = node;
+                guess = qt;
+            }
+            ++stats.successes;
+        }
+
+        bool MRRT::connectDirected(Node *a, Node *b)
+        {
+            const auto &g = space_->graph();
+            const double tol = space_->solverSettings().tolerance;
+            const auto qa = space_->configuration(a->state);
+            const auto qb = space_->configuration(b->state);
+            for (int t : g.state(a->graphState).outgoing)
+            {
+                const auto &T = g.transition(t);
+                if (T.isWaypoint() || T.isCrossedFoliation() || T.destination != b->graphState)
+                    continue;
+                if (!g.contains(T.state, qa, functions_, tol) || !g.contains(T.state, qb, functions_, tol) ||
+                    !g.sameLeaf(t, qa, qb, functions_, tol))
+                    continue;
+                auto &slot = projectors_[static_cast<std::size_t>(t)];
+                if (!slot)
+                    slot = std::make_unique<graph::TransitionProjector>(g, t, projector_, space_->projectorSettings(),
+                                                                        space_->solverSettings());
+                slot->setLeafFrom(qa);
+                projection::PathProjection path;
+                if (!slot->projectPath(qa, qb, path) || space_->configurationSpace().distance(path.points.back(), qb) > 1e-6)
+                    continue;
+                if (!validPrefix(*slot, path))
+                    continue;
+                path.points.back() = qb;
+                ++statistics_[static_cast<std::size_t>(t)].connections;
+                addEdge(a, b, t, std::move(path.points));
+                merge(a->component, b->component);
+                return true;
+            }
+            return false;
+        }
+
+        bool MRRT::connect(Node *a, Node *b)
+        {
+            if (a->component == b->component || a->hidden || b->hidden)
+                return false;
+            return connectDirected(a, b) || connectDirected(b, a);
+        }
+
+        bool MRRT::solutionFound()
+        {
+            for (const auto &c : components_)
+                if (c->hasStart && c->hasGoal)
+                    return true;
+            return false;
+        }
+
+        void MRRT::buildSolution()
+        {
+            // Breadth-first search from the start nodes to a goal node of the same component.
+            std::map<const Node *, Edge *> via;
+            std::deque<Node *> queue;
+            for (auto *n : nodes_)
+                if (n->start && n->component->hasGoal)
+                {
+                    queue.push_back(n);
+                    via[n] = nullptr;
+                }
+            Node *reached = nullptr;
+            while (!queue.empty() && !reached)
+            {
+                Node *n = queue.front();
+                queue.pop_front();
+                if (n->goal)
+                {
+                    reached = n;
+                    break;
+                }
+                for (Edge *e : n->edges)
+                {
+                    Node *m = e->from == n ? e->to : e->from;
+                    if (via.count(m))
+                        continue;
+                    via[m] = e;
+                    queue.push_back(m);
+                }
+            }
+            if (!reached)
+                return;
+            std::vector<std::pair<Edge *, bool>> chain;  // edge, reversed
+            for (const Node *n = reached; via[n];)
+            {
+                Edge *e = via[n];
+                const bool reversed = e->from == n;
+                chain.emplace_back(e, reversed);
+                n = reversed ? e->to : e->from;
+            }
+            std::reverse(chain.begin(), chain.end());
+            solution_ = std::make_shared<ManipulationPath>(spacePtr_);
+            const auto &g = space_->graph();
+            for (const auto &ce : chain)
+            {
+                ManipulationSegment s;
+                s.transition = ce.first->transition;
+                s.name = g.transition(s.transition).name;
+                s.points = ce.first->points;
+                s.leaf = g.leafOf(s.transition, s.points.front(), functions_);
+                s.reversed = ce.second;
+                solution_->append(std::move(s));
+            }
+            if (chain.empty())
+            {
+                // The start is a goal: a single-point path.
+                ManipulationSegment s;
+                const auto q = space_->configuration(reached->state);
+                s.points = {q, q};
+                for (int t : g.state(reached->graphState).outgoing)
+                    if (!g.transition(t).isWaypoint())
+                    {
+                        s.transition = t;
+                        break;
+                    }
+                if (s.transition >= 0)
+                {
+                    s.name = g.transition(s.transition).name;
+                    s.leaf = g.leafOf(s.transition, q, functions_);
+                    solution_->append(std::move(s));
+                }
+            }
+        }
+
+        ompl::base::PlannerStatus MRRT::solve(const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            checkValidity();
+            auto *goal = dynamic_cast<ompl::base::GoalSampleableRegion *>(pdef_->getGoal().get());
+            if (!goal)
+                return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+            const auto &g = space_->graph();
+            const double tol = space_->solverSettings().tolerance;
+            if (!scratch_)
+                scratch_ = si_->allocState();
+            if (projectors_.size() != g.transitionCount())
+                projectors_.resize(g.transitionCount());
+            if (statistics_.size() != g.transitionCount())
+                statistics_.assign(g.transitionCount(), TransitionStatistics());
+
+            // Roots: the start(s) and every goal configuration (Alg. 3.1, line 2).
+            while (const ompl::base::State *st = pis_.nextStart())
+            {
+                const auto q = space_->configuration(st);
+                const int gs = g.stateOf(q, functions_, tol);
+                if (gs < 0)
+                {
+                    OMPL_WARN("%s: a start configuration satisfies no state of the constraint graph", getName().c_str());
+                    continue;
+                }
+                if (!si_->isValid(st))
+                {
+                    OMPL_WARN("%s: a start configuration is in collision", getName().c_str());
+                    continue;
+                }
+                Component *c = newComponent();
+                c->hasStart = true;
+                addNode(q, gs, c, false)->start = true;
+            }
+            bool haveStart = false;
+            for (auto *n : nodes_)
+                haveStart = haveStart || n->start;
+            if (!haveStart)
+            {
+                OMPL_ERROR("%s: no valid start (in a graph state and collision-free)", getName().c_str());
+                return ompl::base::PlannerStatus::INVALID_START;
+            }
+            if (!goal->couldSample())
+                return ompl::base::PlannerStatus::INVALID_GOAL;
+            if (!sampler_)
+                sampler_ = std::make_shared<spaces::ConfigurationStateSampler>(space_);
+
+            unsigned int invalidGoals = 0;
+            auto pullGoal = [&](const ompl::base::PlannerTerminationCondition &cond) {
+                const ompl::base::State *gst = pis_.nextGoal(cond);
+                if (!gst)
+                    return false;
+                const auto q = space_->configuration(gst);
+                const int gs = g.stateOf(q, functions_, tol);
+                if (gs < 0 || !si_->isValid(gst))
+                {
+                    ++invalidGoals;
+                    OMPL_WARN("%s: a goal configuration %s", getName().c_str(),
+                              gs < 0 ? "satisfies no state of the constraint graph" : "is in collision");
+                    return true;
+                }
+                Component *c = newComponent();
+                c->hasGoal = true;
+                Node *n = addNode(q, gs, c, false);
+                n->goal = true;
+                // A goal may be directly reachable from the roots.
+                for (auto *m : nodes_)
+                    if (m != n && (m->start || m->goal))
+                        connect(m, n);
+                return true;
+            };
+            auto goalCount = [&]() {
+                std::size_t k = 0;
+                for (auto *n : nodes_)
+                    k += n->goal ? 1 : 0;
+                return k;
+            };
+            while (goalCount() == 0 && !ptc)
+            {
+                if (!pullGoal(ptc))
+                    break;
+                if (goalCount() == 0 && !pis_.haveMoreGoalStates())
+                    break;
+            }
+            if (goalCount() == 0)
+            {
+                OMPL_ERROR("%s: no valid goal configuration", getName().c_str());
+                return invalidGoals > 0 || !ptc ? ompl::base::PlannerStatus::INVALID_GOAL
+                                                : ompl::base::PlannerStatus::TIMEOUT;
+            }
+            // Every goal of a finite set is a root.
+            while (pis_.haveMoreGoalStates() && pis_.getSampledGoalsCount() < goal->maxSampleCount() && !ptc)
+                if (!pullGoal(ompl::base::plannerAlwaysTerminatingCondition()))
+                    break;
+
+            Node query;
+            query.state = si_->allocState();
+            Eigen::VectorXd qrand(space_->configurationSpace().nq());
+            std::vector<Node *> added;
+            std::vector<Component *> snapshot;
+            std::vector<Node *> nearest;
+            bool solved = solutionFound();
+            while (!solved && !ptc)
+            {
+                sampler_->sampleUniform(query.state);
+                qrand = space_->configuration(query.state);
+                added.clear();
+                snapshot.clear();
+                for (const auto &c : components_)
+                    snapshot.push_back(c.get());
+                for (Component *c : snapshot)
+                {
+                    if (ptc)
+                        break;
+                    if (c->nn->size() == 0)
+                        continue;
+                    Node *near = c->nn->nearest(&query);
+                    const int t = chooseTransition(near->graphState);
+                    if (t >= 0)
+                        extend(near, t, qrand, added, ptc);
+                }
+                // Alg. 3.3: the new nodes pairwise, then each to the nearest nodes of the other components.
+                // A node made on a crossing leaf first tries the node that leaf came from (Sec. 3.2.3).
+                for (const auto &pair : crossings_)
+                    if (!ptc)
+                        connect(pair.first, pair.second);
+                crossings_.clear();
+                for (std::size_t i = 0; i < added.size() && !ptc; ++i)
+                    for (std::size_t j = i + 1; j < added.size() && !ptc; ++j)
+                        connect(added[i], added[j]);
+                if (connectionAttempts_ > 0)
+                    for (std::size_t i = 0; i < added.size() && !ptc; ++i)
+                    {
+                        Node *n = added[i];
+                        if (n->hidden)
+                            continue;
+                        snapshot.clear();
+                        for (const auto &c : components_)
+                            if (c.get() != n->component)
+                                snapshot.push_back(c.get());
+                        for (Component *c : snapshot)
+                        {
+                            if (ptc || c->nn->size() == 0 || n->component == c)
+                                continue;
+                            c->nn->nearestK(n, connectionAttempts_, nearest);
+                            for (Node *m : nearest)
+                                if (connect(n, m))
+                                    break;
+                        }
+                    }
+                solved = solutionFound();
+            }
+            si_->freeState(query.state);
+
+            OMPL_INFORM("%s: %u nodes in %u components", getName().c_str(), static_cast<unsigned>(nodes_.size()),
+                        static_cast<unsigned>(components_.size()));
+            if (!solved)
+                return ompl::base::PlannerStatus::TIMEOUT;
+            buildSolution();
+            if (!solution_ || solution_->empty())
+                return ompl::base::PlannerStatus::TIMEOUT;
+            const double step = si_->getStateValidityCheckingResolution() * space_->getMaximumExtent();
+            auto path = std::make_shared<ompl::geometric::PathGeometric>(solution_->toPathGeometric(si_, step));
+            pdef_->addSolutionPath(path, false, 0.0, getName());
+            return ompl::base::PlannerStatus::EXACT_SOLUTION;
+        }
+
+        void MRRT::getPlannerData(ompl::base::PlannerData &data) const
+        {
+            Planner::getPlannerData(data);
+            if (!space_)
+                return;
+            for (const auto *n : nodes_)
+            {
+                ompl::base::PlannerDataVertex v(n->state, n->graphState);
+                if (n->start)
+                    data.addStartVertex(v);
+                else if (n->goal)
+                    data.addGoalVertex(v);
+                else
+                    data.addVertex(v);
+            }
+            const auto &g = space_->graph();
+            for (const auto *e : edges_)
+                data.addEdge(ompl::base::PlannerDataVertex(e->from->state, e->from->graphState),
+                             ompl::base::PlannerDataVertex(e->to->state, e->to->graphState),
+                             TransitionEdge(e->transition, g.transition(e->transition).name));
+        }
+
+        void MRRT::printTransitionStatistics(std::ostream &out) const
+        {
+            if (!space_)
+                return;
+            const auto &g = space_->graph();
+            out << std::left << std::setw(40) << "transition" << std::right << std::setw(9) << "attempts" << std::setw(9)
+                << "proj.fail" << std::setw(9) << "path.fail" << std::setw(9) << "collide" << std::setw(9) << "success"
+                << std::setw(9) << "connect" << "\n";
+            for (std::size_t t = 0; t < statistics_.size() && t < g.transitionCount(); ++t)
+            {
+                const auto &s = statistics_[t];
+                out << std::left << std::setw(40) << g.transition(static_cast<int>(t)).name << std::right << std::setw(9)
+                    << s.attempts << std::setw(9) << s.projectionFailures << std::setw(9) << s.pathProjectionFailures
+                    << std::setw(9) << s.collisions << std::setw(9) << s.successes << std::setw(9) << s.connections << "\n";
+            }
+        }
+    }  // namespace planners
+}  // namespace ompl_manip

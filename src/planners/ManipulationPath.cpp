@@ -1,0 +1,157 @@
+#include "ompl_manip/planners/ManipulationPath.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+
+namespace ompl_manip
+{
+    namespace planners
+    {
+        double ManipulationPath::length() const
+        {
+            double l = 0.0;
+            const auto &cs = space_->configurationSpace();
+            for (const auto &s : segments_)
+                for (std::size_t i = 1; i < s.points.size(); ++i)
+                    l += cs.distance(s.points[i - 1], s.points[i]);
+            return l;
+        }
+
+        std::vector<LabelledConfiguration> ManipulationPath::densify(double step) const
+        {
+            std::vector<LabelledConfiguration> out;
+            const auto &cs = space_->configurationSpace();
+            step = std::max(step, 1e-6);
+            Eigen::VectorXd q(cs.nq());
+            for (std::size_t k = 0; k < segments_.size(); ++k)
+            {
+                const auto &s = segments_[k];
+                std::vector<LabelledConfiguration> samples;
+                const int segment = static_cast<int>(k);
+                samples.push_back({s.points.front(), segment, s.transition});
+                for (std::size_t i = 1; i < s.points.size(); ++i)
+                {
+                    const double d = cs.distance(s.points[i - 1], s.points[i]);
+                    const int n = std::max(1, static_cast<int>(std::ceil(d / step)));
+                    for (int j = 1; j < n; ++j)
+                    {
+                        if (space_->interpolateAlong(s.transition, s.points.front(), s.points[i - 1], s.points[i],
+                                                     static_cast<double>(j) / n, q))
+                            samples.push_back({q, segment, s.transition});
+                    }
+                    samples.push_back({s.points[i], segment, s.transition});
+                }
+                if (s.reversed)
+                    std::reverse(samples.begin(), samples.end());
+                // The first sample of a segment is the last of the previous one.
+                std::size_t first = (k > 0 && !out.empty()) ? 1 : 0;
+                for (std::size_t i = first; i < samples.size(); ++i)
+                    out.push_back(std::move(samples[i]));
+            }
+            return out;
+        }
+
+        ompl::geometric::PathGeometric ManipulationPath::toPathGeometric(const ompl::base::SpaceInformationPtr &si,
+                                                                         double step) const
+        {
+            ompl::geometric::PathGeometric path(si);
+            ompl::base::State *state = si->allocState();
+            for (const auto &c : densify(step))
+            {
+                space_->configuration(state) = c.q;
+                const auto &T = space_->graph().transition(c.transition);
+                state->as<graph::GraphStateSpace::StateType>()->graphState = T.state;
+                if (space_->labelState(state) < 0)
+                    state->as<graph::GraphStateSpace::StateType>()->graphState = T.state;
+                path.append(state);
+            }
+            si->freeState(state);
+            return path;
+        }
+
+        void ManipulationPath::printSummary(std::ostream &out) const
+        {
+            const auto &cs = space_->configurationSpace();
+            for (std::size_t k = 0; k < segments_.size(); ++k)
+            {
+                const auto &s = segments_[k];
+                double l = 0.0;
+                for (std::size_t i = 1; i < s.points.size(); ++i)
+                    l += cs.distance(s.points[i - 1], s.points[i]);
+                out << std::setw(3) << k << "  " << s.name << (s.reversed ? " (reversed)" : "") << ": " << s.points.size()
+                    << " IPs, length " << l << "\n";
+            }
+        }
+
+        namespace
+        {
+            void writeVector(std::ostream &out, const Eigen::VectorXd &v)
+            {
+                out << "[";
+                for (int i = 0; i < v.size(); ++i)
+                    out << (i ? ", " : "") << v[i];
+                out << "]";
+            }
+
+            std::string escaped(const std::string &s)
+            {
+                std::string o;
+                for (char c : s)
+                {
+                    if (c == '"' || c == '\\')
+                        o += '\\';
+                    o += c;
+                }
+                return o;
+            }
+        }  // namespace
+
+        void ManipulationPath::writeJson(std::ostream &out, double step) const
+        {
+            out << std::setprecision(10) << "{\n  \"segments\": [\n";
+            for (std::size_t k = 0; k < segments_.size(); ++k)
+            {
+                const auto &s = segments_[k];
+                out << "    {\"transition\": \"" << escaped(s.name) << "\", \"reversed\": " << (s.reversed ? "true" : "false")
+                    << ", \"leaf\": ";
+                writeVector(out, s.leaf);
+                out << ", \"points\": [";
+                for (std::size_t i = 0; i < s.points.size(); ++i)
+                {
+                    out << (i ? ", " : "");
+                    writeVector(out, s.points[i]);
+                }
+                out << "]}" << (k + 1 < segments_.size() ? "," : "") << "\n";
+            }
+            out << "  ],\n  \"states\": [\n";
+            const auto states = densify(step);
+            for (std::size_t i = 0; i < states.size(); ++i)
+            {
+                out << "    {\"transition\": \"" << escaped(space_->graph().transition(states[i].transition).name)
+                    << "\", \"segment\": " << states[i].segment << ", \"q\": ";
+                writeVector(out, states[i].q);
+                out << "}" << (i + 1 < states.size() ? "," : "") << "\n";
+            }
+            out << "  ]\n}\n";
+        }
+
+        void ManipulationPath::writeCsv(std::ostream &out, double step) const
+        {
+            out << std::setprecision(10) << "segment,transition";
+            for (int i = 0; i < space_->configurationSpace().nq(); ++i)
+                out << ",q" << i;
+            out << "\n";
+            for (const auto &c : densify(step))
+            {
+                std::string name = space_->graph().transition(c.transition).name;
+                if (name.find_first_of(",\"") != std::string::npos)
+                    name = "\"" + escaped(name) + "\"";
+                out << c.segment << "," << name;
+                for (int i = 0; i < c.q.size(); ++i)
+                    out << "," << c.q[i];
+                out << "\n";
+            }
+        }
+    }  // namespace planners
+}  // namespace ompl_manip

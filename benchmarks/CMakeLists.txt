@@ -9,3 +9,6 @@ target_link_libraries(bench_constrained_planning ompl_manip_demo_scenes)
 
 add_executable(bench_path_projection bench_path_projection.cpp)
 target_link_libraries(bench_path_projection ompl_manip_demo_scenes)
+
+add_executable(bench_mrrt bench_mrrt.cpp)
+target_link_libraries(bench_mrrt ompl_manip_demo_scenes)

@@ -61,3 +61,6 @@ ompl_manip_add_test(test_continuous_projected_space NO_SANITIZER test_continuous
 
 # projection layer
 ompl_manip_add_test(test_projectors test_projectors.cpp)
+
+# graph layer: Graph of Constraint, GraphStateSpace, Manipulation-RRT
+ompl_manip_add_test(test_constraint_graph test_constraint_graph.cpp)

@@ -1,5 +1,7 @@
 #include "ompl_manip/constraints/NewtonRaphsonSolver.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -121,6 +123,7 @@ namespace ompl_manip
         {
             iterations_ = 0;
             errorNorm_ = 0.0;
+            jacobianValid_ = false;
             if (q.size() != space_->nq() || !q.allFinite())
                 return SolverStatus::InvalidInput;
             if (settings_.respectBounds)
@@ -137,7 +140,11 @@ namespace ompl_manip
                 evaluated = 0;
                 errorNorm_ = std::sqrt(squaredError(k));
                 if (k == L)
+                {
+                    jacobianAt_ = q;  // every level's error and Jacobian in e_ / J_ are at q
+                    jacobianValid_ = true;
                     return SolverStatus::Success;
+                }
                 if (!std::isfinite(errorNorm_))
                     return SolverStatus::Diverged;
                 if (initial < 0.0)
@@ -263,11 +270,51 @@ namespace ompl_manip
 
         double NewtonRaphsonSolver::sigma(const Eigen::Ref<const Eigen::VectorXd> &q)
         {
-            Eigen::Ref<Eigen::MatrixXd> J(stacked_);
-            constraints_.error(q, workspace_, stackedError_, &J);
+            if (jacobianValid_ && q.size() == jacobianAt_.size() && (q.array() == jacobianAt_.array()).all())
+            {
+                // solve() just converged at q: its per-level Jacobians are the ones at q.
+                int row = 0;
+                for (unsigned int l = 0; l < constraints_.levels(); ++l)
+                {
+                    stacked_.middleRows(row, J_[l].rows()) = J_[l];
+                    row += static_cast<int>(J_[l].rows());
+                }
+            }
+            else
+            {
+                Eigen::Ref<Eigen::MatrixXd> J(stacked_);
+                constraints_.error(q, workspace_, stackedError_, &J);
+            }
+            rank_ = 0;
+            if (stacked_.rows() == 0)
+                return 0.0;
+            if (stacked_.rows() <= stacked_.cols())
+            {
+                // σ_i² are the eigenvalues of the small m × m Gram matrix J Jᵀ (several times cheaper
+                // than an SVD of J). Squaring halves the relative precision, so singular values below
+                // √ε · σ_max count as zero here.
+                gram_.noalias() = stacked_ * stacked_.transpose();
+                eigen_.compute(gram_, Eigen::EigenvaluesOnly);
+                const auto &lambda = eigen_.eigenvalues();  // increasing
+                const double s0 = std::sqrt(std::max(lambda[lambda.size() - 1], 0.0));
+                if (!(s0 > 0.0))
+                    return 0.0;
+                const double threshold =
+                    std::max({settings_.singularThreshold * s0, std::sqrt(std::numeric_limits<double>::epsilon()) * s0, 1e-12});
+                double smallest = s0;
+                for (int i = static_cast<int>(lambda.size()) - 1; i >= 0; --i)
+                {
+                    const double si = std::sqrt(std::max(lambda[i], 0.0));
+                    if (si > threshold)
+                    {
+                        smallest = si;
+                        ++rank_;
+                    }
+                }
+                return smallest;
+            }
             svd_.compute(stacked_);
             const auto &s = svd_.singularValues();
-            rank_ = 0;
             if (s.size() == 0 || !(s[0] > 0.0))
                 return 0.0;
             const double threshold = std::max(settings_.singularThreshold * s[0], 1e-12);

@@ -33,14 +33,20 @@ namespace ompl_manip
                 return added;
             }
 
-            std::string quoted(const std::string &s)
+            /** A DOT string literal of the given lines (escaped, joined by DOT's line break). */
+            std::string quoted(const std::vector<std::string> &lines)
             {
                 std::string out = "\"";
-                for (char c : s)
+                for (std::size_t i = 0; i < lines.size(); ++i)
                 {
-                    if (c == '"' || c == '\\')
-                        out += '\\';
-                    out += c;
+                    if (i > 0)
+                        out += "\\n";
+                    for (char c : lines[i])
+                    {
+                        if (c == '"' || c == '\\')
+                            out += '\\';
+                        out += c;
+                    }
                 }
                 return out + "\"";
             }
@@ -338,17 +344,18 @@ namespace ompl_manip
             for (std::size_t i = 0; i < states_.size(); ++i)
             {
                 const auto &s = states_[i];
-                out << "  s" << i << " [label=" << quoted(s.name + "\\n" + (s.constraints.empty() ? std::string("(free)") : s.constraints.describe()))
+                out << "  s" << i << " [label="
+                    << quoted({s.name, s.constraints.empty() ? std::string("(free)") : s.constraints.describe()})
                     << (s.waypoint ? ", style=dashed" : "") << "];\n";
             }
             for (std::size_t i = 0; i < transitions_.size(); ++i)
             {
                 const auto &t = transitions_[i];
-                std::string label = t.name;
+                std::vector<std::string> label{t.name};
                 if (t.state != t.origin)
-                    label += "\\nin " + states_[static_cast<std::size_t>(t.state)].name;
+                    label.push_back("in " + states_[static_cast<std::size_t>(t.state)].name);
                 if (t.isCrossedFoliation())
-                    label += "\\ncrossing " + transitions_[static_cast<std::size_t>(t.crossing)].name;
+                    label.push_back("crossing " + transitions_[static_cast<std::size_t>(t.crossing)].name);
                 std::string style;
                 if (t.isWaypoint())
                     style = ", style=dashed, penwidth=2";

@@ -5,6 +5,7 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <iomanip>
@@ -14,6 +15,13 @@ namespace ompl_manip
 {
     namespace planners
     {
+        namespace
+        {
+            /** Default extension range along loop transitions, as a fraction of the space's extent
+                (measured on the planar, bottle and trivial problems, see bench_mrrt). */
+            constexpr double defaultRangeFraction = 0.05;
+        }  // namespace
+
         MRRT::MRRT(const ompl::base::SpaceInformationPtr &si) : ompl::base::Planner(si, "MRRT")
         {
             specs_.recognizedGoal = ompl::base::GOAL_SAMPLEABLE_REGION;
@@ -257,6 +265,46 @@ namespace ompl_manip
             return last;
         }
 
+        graph::TransitionProjector &MRRT::projector(int transition)
+        {
+            auto &slot = projectors_[static_cast<std::size_t>(transition)];
+            if (!slot)
+            {
+                slot = std::make_unique<graph::TransitionProjector>(space_->graph(), transition, projector_,
+                                                                    space_->projectorSettings(), space_->solverSettings());
+                slot->setInterrupt([this]() { return ptc_ && (*ptc_)(); });
+            }
+            return *slot;
+        }
+
+        bool MRRT::pathValid(graph::TransitionProjector &tp, const projection::PathProjection &path)
+        {
+            // All or nothing: IPs first, then each segment by bisection (van der Corput order), so
+            // that a collision in the middle of a long connection is found early.
+            const auto &P = path.points;
+            const auto &cs = space_->configurationSpace();
+            const double resolution = si_->getStateValidityCheckingResolution() * space_->getMaximumExtent();
+            for (std::size_t i = 1; i < P.size(); ++i)
+                if (!isValid(P[i]))
+                    return false;
+            Eigen::VectorXd q(cs.nq());
+            for (std::size_t i = 1; i < P.size(); ++i)
+            {
+                const double d = cs.distance(P[i - 1], P[i]);
+                const int steps = std::max(1, static_cast<int>(std::ceil(d / resolution)));
+                for (int denominator = 2; denominator / 2 < steps; denominator *= 2)
+                    for (int k = 1; k < denominator; k += 2)
+                    {
+                        const double t = static_cast<double>(k) / denominator;
+                        if (ptc_ && (*ptc_)())
+                            return false;
+                        if (!tp.pathProjector().interpolate(P[i - 1], P[i], t, q) || !isValid(q))
+                            return false;
+                    }
+            }
+            return true;
+        }
+
         bool MRRT::isValid(const Eigen::Ref<const Eigen::VectorXd> &q)
         {
             space_->configuration(scratch_) = q;
@@ -277,7 +325,9 @@ namespace ompl_manip
                 for (int k = 1; k <= steps; ++k)
                 {
                     bool ok;
-                    if (k == steps)
+                    if (ptc_ && (*ptc_)())
+                        ok = false;  // stop: keep the prefix checked so far
+                    else if (k == steps)
                     {
                         q = P[i];
                         ok = isValid(q);
@@ -338,11 +388,7 @@ namespace ompl_manip
             {
                 const int sub = steps[idx];
                 const auto &S = g.transition(sub);
-                auto &slot = projectors_[static_cast<std::size_t>(sub)];
-                if (!slot)
-                    slot = std::make_unique<graph::TransitionProjector>(g, sub, projector_, space_->projectorSettings(),
-                                                                        space_->solverSettings());
-                graph::TransitionProjector &tp = *slot;
+                graph::TransitionProjector &tp = projector(sub);
                 const auto qc = space_->configuration(current->state);
                 tp.setLeafFrom(qc);
                 if (S.isCrossedFoliation())
@@ -394,10 +440,13 @@ namespace ompl_manip
                     guess = qt;
                     continue;
                 }
-                const bool lastStep = idx + 1 == steps.size();
-                const bool truncated = lastStep && range_ > 0.0 && d > range_;
+                // The range limits exploration steps on a leaf (loop transitions); a transition to
+                // another state aims at its destination, and a chain must reach each way-point.
+                const bool loop = S.destination == S.origin && steps.size() == 1;
+                const double range = range_ > 0.0 ? range_ : defaultRangeFraction * space_->getMaximumExtent();
+                const bool truncated = loop && d > range;
                 if (truncated)
-                    cs.interpolate(qc, qt, range_ / d, goal);
+                    cs.interpolate(qc, qt, range / d, goal);
                 else
                     goal = qt;
                 const bool projectedPath = tp.projectPath(qc, goal, path);
@@ -444,15 +493,12 @@ namespace ompl_manip
                 if (!g.contains(T.state, qa, functions_, tol) || !g.contains(T.state, qb, functions_, tol) ||
                     !g.sameLeaf(t, qa, qb, functions_, tol))
                     continue;
-                auto &slot = projectors_[static_cast<std::size_t>(t)];
-                if (!slot)
-                    slot = std::make_unique<graph::TransitionProjector>(g, t, projector_, space_->projectorSettings(),
-                                                                        space_->solverSettings());
-                slot->setLeafFrom(qa);
+                graph::TransitionProjector &tp = projector(t);
+                tp.setLeafFrom(qa);
                 projection::PathProjection path;
-                if (!slot->projectPath(qa, qb, path) || space_->configurationSpace().distance(path.points.back(), qb) > 1e-6)
+                if (!tp.projectPath(qa, qb, path) || space_->configurationSpace().distance(path.points.back(), qb) > 1e-6)
                     continue;
-                if (!validPrefix(*slot, path))
+                if (!pathValid(tp, path))
                     continue;
                 path.points.back() = qb;
                 ++statistics_[static_cast<std::size_t>(t)].connections;
@@ -558,6 +604,16 @@ namespace ompl_manip
             auto *goal = dynamic_cast<ompl::base::GoalSampleableRegion *>(pdef_->getGoal().get());
             if (!goal)
                 return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+            // Path projections and collision walks poll the termination condition.
+            struct Reset
+            {
+                const ompl::base::PlannerTerminationCondition *&p;
+                ~Reset()
+                {
+                    p = nullptr;
+                }
+            } reset{ptc_};
+            ptc_ = &ptc;
             const auto &g = space_->graph();
             const double tol = space_->solverSettings().tolerance;
             if (!scratch_)
@@ -671,7 +727,12 @@ namespace ompl_manip
                     Node *near = c->nn->nearest(&query);
                     const int t = chooseTransition(near->graphState);
                     if (t >= 0)
+                    {
+                        const auto t0 = std::chrono::steady_clock::now();
                         extend(near, t, qrand, added, ptc);
+                        statistics_[static_cast<std::size_t>(t)].extensionTime +=
+                            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    }
                 }
                 // Alg. 3.3: the new nodes pairwise, then each to the nearest nodes of the other components.
                 // A node made on a crossing leaf first tries the node that leaf came from (Sec. 3.2.3).
@@ -698,8 +759,12 @@ namespace ompl_manip
                                 continue;
                             c->nn->nearestK(n, connectionAttempts_, nearest);
                             for (Node *m : nearest)
+                            {
+                                if (std::find(added.begin(), added.end(), m) != added.end())
+                                    continue;  // tried pairwise above
                                 if (connect(n, m))
                                     break;
+                            }
                         }
                     }
                 solved = solutionFound();
@@ -713,8 +778,9 @@ namespace ompl_manip
             buildSolution();
             if (!solution_ || solution_->empty())
                 return ompl::base::PlannerStatus::TIMEOUT;
-            const double step = si_->getStateValidityCheckingResolution() * space_->getMaximumExtent();
-            auto path = std::make_shared<ompl::geometric::PathGeometric>(solution_->toPathGeometric(si_, step));
+            // The IPs: PathGeometric::interpolate() (through GraphStateSpace::interpolate) or
+            // manipulationPath()->toPathGeometric(si, step) densify it along the certified segments.
+            auto path = std::make_shared<ompl::geometric::PathGeometric>(solution_->toPathGeometric(si_, 0.0));
             pdef_->addSolutionPath(path, false, 0.0, getName());
             return ompl::base::PlannerStatus::EXACT_SOLUTION;
         }
@@ -748,13 +814,14 @@ namespace ompl_manip
             const auto &g = space_->graph();
             out << std::left << std::setw(40) << "transition" << std::right << std::setw(9) << "attempts" << std::setw(9)
                 << "proj.fail" << std::setw(9) << "path.fail" << std::setw(9) << "collide" << std::setw(9) << "success"
-                << std::setw(9) << "connect" << "\n";
+                << std::setw(9) << "connect" << std::setw(10) << "time (s)" << "\n";
             for (std::size_t t = 0; t < statistics_.size() && t < g.transitionCount(); ++t)
             {
                 const auto &s = statistics_[t];
                 out << std::left << std::setw(40) << g.transition(static_cast<int>(t)).name << std::right << std::setw(9)
                     << s.attempts << std::setw(9) << s.projectionFailures << std::setw(9) << s.pathProjectionFailures
-                    << std::setw(9) << s.collisions << std::setw(9) << s.successes << std::setw(9) << s.connections << "\n";
+                    << std::setw(9) << s.collisions << std::setw(9) << s.successes << std::setw(9) << s.connections
+                    << std::setw(10) << std::setprecision(3) << s.extensionTime << "\n";
             }
         }
     }  // namespace planners

@@ -52,12 +52,25 @@ namespace ompl_manip
             return out;
         }
 
+        std::vector<LabelledConfiguration> ManipulationPath::interpolationPoints() const
+        {
+            std::vector<LabelledConfiguration> out;
+            for (std::size_t k = 0; k < segments_.size(); ++k)
+            {
+                const auto &s = segments_[k];
+                const std::size_t n = s.points.size();
+                for (std::size_t i = (k == 0 ? 0 : 1); i < n; ++i)
+                    out.push_back({s.points[s.reversed ? n - 1 - i : i], static_cast<int>(k), s.transition});
+            }
+            return out;
+        }
+
         ompl::geometric::PathGeometric ManipulationPath::toPathGeometric(const ompl::base::SpaceInformationPtr &si,
                                                                          double step) const
         {
             ompl::geometric::PathGeometric path(si);
             ompl::base::State *state = si->allocState();
-            for (const auto &c : densify(step))
+            for (const auto &c : step > 0.0 ? densify(step) : interpolationPoints())
             {
                 space_->configuration(state) = c.q;
                 const auto &T = space_->graph().transition(c.transition);

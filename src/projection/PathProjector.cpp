@@ -69,6 +69,8 @@ namespace ompl_manip
 
         bool PathProjector::projectPoint(Eigen::Ref<Eigen::VectorXd> q)
         {
+            if (interrupted())
+                return false;
             ++projections_;
             return solver_.solve(q) == constraints::SolverStatus::Success;
         }
@@ -136,6 +138,8 @@ namespace ompl_manip
             result.points.push_back(current);
             for (int depth = 0;; ++depth)
             {
+                if (interrupted())
+                    return false;
                 const double d = tangentDistance(current, qe);
                 const double sigma = solver_.sigma(current);
                 if (K * d < sigma)
@@ -184,6 +188,11 @@ namespace ompl_manip
             while (repeat)
             {
                 repeat = false;
+                if (interrupted())
+                {
+                    endKept = false;
+                    break;
+                }
                 // One Newton-Raphson iteration P_α on every IP that violates the constraints.
                 solver_.settings().maxIterations = 1;
                 for (std::size_t k = 1; k < Q.size(); ++k)

@@ -15,6 +15,7 @@
 #include "ompl_manip/constraints/Constraint.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
@@ -150,6 +151,9 @@ namespace ompl_manip
             Eigen::LLT<Eigen::MatrixXd> llt_;
             Eigen::MatrixXd N_, A_, stacked_;
             Eigen::VectorXd stackedError_;
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;  // σ² from J Jᵀ (sigma())
+            Eigen::VectorXd jacobianAt_;  // q of the last successful solve(): J_ holds its Jacobians
+            bool jacobianValid_{false};
             Eigen::JacobiSVD<Eigen::MatrixXd, Eigen::HouseholderQRPreconditioner> svd_;  // not the instantiation libompl uses (see sigma())
             unsigned int iterations_{0};
             double errorNorm_{0.0};

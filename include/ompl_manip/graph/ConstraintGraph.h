@@ -196,6 +196,11 @@ namespace ompl_manip
             {
                 return *path_;
             }
+            /** \brief Polled by the path projector (PathProjector::setInterrupt). */
+            void setInterrupt(std::function<bool()> interrupt)
+            {
+                path_->setInterrupt(std::move(interrupt));
+            }
             constraints::NewtonRaphsonSolver &targetSolver()
             {
                 return target_;

@@ -43,6 +43,7 @@ namespace ompl_manip
             std::size_t collisions{0};              ///< the projected path collided (prefix kept)
             std::size_t successes{0};               ///< reached the target collision-free
             std::size_t connections{0};             ///< successful connections (Alg. 3.3) along it
+            double extensionTime{0.0};              ///< seconds spent extending along it
         };
 
         /** \brief An edge of the roadmap as PlannerData sees it: the transition that admits it. */
@@ -67,13 +68,18 @@ namespace ompl_manip
             explicit MRRT(const ompl::base::SpaceInformationPtr &si);
             ~MRRT() override;
 
+            using ompl::base::Planner::solve;  // solve(double seconds) too
             ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
             void clear() override;
             void setup() override;
             /** \brief Vertices tagged with their graph state, edges are TransitionEdge. */
             void getPlannerData(ompl::base::PlannerData &data) const override;
 
-            /** \brief Longest extension (configuration-space distance); 0: unlimited (the thesis). */
+            /** \brief Longest extension along a loop transition (one that stays in its state), as a
+                configuration-space distance; 0 (default): 5 % of the space's maximum extent. A transition
+                to another state (or a way-point chain) always aims at its destination, as in the thesis;
+                a very large range gives the thesis's unlimited extension everywhere. Measured: on the
+                bottle problem the median solve time falls from 1.6-2.1 s (unlimited) to 0.8-0.9 s. */
             void setRange(double range)
             {
                 range_ = range;
@@ -175,7 +181,10 @@ namespace ompl_manip
             /** \brief Truncate path (of transition projector tp) to its collision-free prefix. Returns true
                 when the whole path is valid. */
             bool validPrefix(graph::TransitionProjector &tp, projection::PathProjection &path);
+            /** \brief Whether the whole path is collision-free (connections: all or nothing). */
+            bool pathValid(graph::TransitionProjector &tp, const projection::PathProjection &path);
             bool isValid(const Eigen::Ref<const Eigen::VectorXd> &q);
+            graph::TransitionProjector &projector(int transition);
             bool solutionFound();
             void buildSolution();
             void freeMemory();
@@ -191,6 +200,7 @@ namespace ompl_manip
             std::vector<int> tracked_;  // crossing transitions whose leaves are recorded
 
             std::vector<std::unique_ptr<graph::TransitionProjector>> projectors_;
+            const ompl::base::PlannerTerminationCondition *ptc_{nullptr};  // during solve()
             constraints::FunctionWorkspace functions_;
             ompl::base::StateSamplerPtr sampler_;
             ompl::base::State *scratch_{nullptr};

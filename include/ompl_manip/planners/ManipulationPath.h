@@ -78,7 +78,11 @@ namespace ompl_manip
             /** \brief Configurations along the path in traversal order, at most `step` apart (configuration-
                 space distance) inside each segment, each on its segment's continuous projected path. */
             std::vector<LabelledConfiguration> densify(double step) const;
-            /** \brief The densified path as an OMPL path of GraphStateSpace states (graph states labelled). */
+            /** \brief The IPs in traversal order (consecutive IPs of a segment are joined by the projection of
+                the straight segment between them, which GraphStateSpace::interpolate reproduces). */
+            std::vector<LabelledConfiguration> interpolationPoints() const;
+            /** \brief The densified path (at most `step` apart; step <= 0: the IPs only) as an OMPL path of
+                GraphStateSpace states, graph states labelled. */
             ompl::geometric::PathGeometric toPathGeometric(const ompl::base::SpaceInformationPtr &si, double step) const;
 
             /** \brief "transition × IPs (length)" per segment, one per line. */

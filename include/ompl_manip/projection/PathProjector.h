@@ -19,6 +19,7 @@
 
 #include <ompl/util/ClassForward.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -121,6 +122,17 @@ namespace ompl_manip
                 return *space_;
             }
 
+            /** \brief A condition polled before every point projection (e.g. a planner's termination
+                condition): once it returns true, project() stops and returns the validated prefix. */
+            void setInterrupt(std::function<bool()> interrupt)
+            {
+                interrupt_ = std::move(interrupt);
+            }
+            bool interrupted() const
+            {
+                return interrupt_ && interrupt_();
+            }
+
             /** \brief Number of Newton-Raphson projections run since construction (statistics). */
             std::size_t projections() const
             {
@@ -141,6 +153,7 @@ namespace ompl_manip
             constraints::NewtonRaphsonSolver solver_;
             Eigen::VectorXd v_;  // tangent scratch
             std::size_t projections_{0};
+            std::function<bool()> interrupt_;
         };
 
         /** \brief Discretise at settings().pointwiseStep and project each sample: the baseline that jumps

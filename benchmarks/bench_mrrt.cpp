@@ -61,6 +61,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -167,6 +168,7 @@ namespace
         std::string name;  // without OMPL's "geometric_" prefix
         std::size_t runs{0}, solved{0};
         double medianTime{0.0};
+        double maxOverrun{-1.0};  // seconds past the limit, over unsolved runs (-1: none unsolved)
         bool isMrrt{false};
         std::map<std::string, double> means;  // mean of each MRRT counter over the runs
         double success() const
@@ -175,7 +177,7 @@ namespace
         }
     };
 
-    PlannerSummary summarize(const ot::Benchmark::PlannerExperiment &planner)
+    PlannerSummary summarize(const ot::Benchmark::PlannerExperiment &planner, double timeLimit)
     {
         PlannerSummary s;
         s.name = planner.name;
@@ -195,6 +197,10 @@ namespace
             // time it was given (the time limit), so the median is an upper bound once fewer
             // than half of the runs succeed.
             times.push_back(property<double>(run, "time REAL", 0.0));
+            // How late an unsolved run stopped after its termination condition (the issue asks
+            // for 10 ms at most).
+            if (!solved)
+                s.maxOverrun = std::max(s.maxOverrun, times.back() - timeLimit);
             if (run.count("mrrt_nodes INTEGER"))
                 s.isMrrt = true;
             for (const char *counter : mrrtCounters)
@@ -211,6 +217,7 @@ namespace
     {
         std::string tag;
         std::vector<PlannerSummary> planners;
+        double stopLatencyMs{-1.0};  // max delay of MRRT after an exact termination condition fired
         const PlannerSummary *find(const std::string &name) const
         {
             for (const auto &p : planners)
@@ -262,6 +269,31 @@ namespace
         b.setPostRunEvent(&addMrrtProperties);
     }
 
+    /** How late MRRT returns after its termination condition fires. ompl::tools::Benchmark's own
+        condition is only polled every min(limit / 100, 0.1) s, so its "time" of an unsolved run
+        overshoots by up to 100 ms for any planner; this measures MRRT alone, with a condition that
+        reads the clock at every call: 10 unsolved runs of 0.25 s (the planner given is one that
+        rarely solves in that time), the largest delay in ms (-1 if every run solved). */
+    double stopLatency(const og::SimpleSetupPtr &ss, const ob::PlannerPtr &planner)
+    {
+        const double limit = 0.25;
+        double worst = -1.0;
+        for (int i = 0; i < 10; ++i)
+        {
+            planner->clear();
+            ss->getProblemDefinition()->clearSolutionPaths();
+            planner->setProblemDefinition(ss->getProblemDefinition());
+            const auto t0 = std::chrono::steady_clock::now();
+            const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(limit));
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (status != ob::PlannerStatus::EXACT_SOLUTION)
+                worst = std::max(worst, 1000.0 * (elapsed - limit));
+        }
+        planner->clear();
+        ss->getProblemDefinition()->clearSolutionPaths();
+        return worst;
+    }
+
     /** (a), (b): MRRT, MRRT without crossed foliation and RRTConnect on one GraphStateSpace setup. */
     ProblemResult runGraphProblem(const std::string &tag, const demos::ManipulationProblem &problem,
                                   const ot::Benchmark::Request &request, const std::string &out,
@@ -295,7 +327,8 @@ namespace
         logs.push_back(log);
         ProblemResult result{tag, {}};
         for (const auto &planner : b.getRecordedExperimentData().planners)
-            result.planners.push_back(summarize(planner));
+            result.planners.push_back(summarize(planner, request.maxTime));
+        result.stopLatencyMs = stopLatency(ss, nocf);
         return result;
     }
 
@@ -333,8 +366,8 @@ namespace
         second.benchmark(request);
 
         ProblemResult result{"trivial", {}};
-        result.planners.push_back(summarize(first.getRecordedExperimentData().planners.at(0)));
-        result.planners.push_back(summarize(second.getRecordedExperimentData().planners.at(0)));
+        result.planners.push_back(summarize(first.getRecordedExperimentData().planners.at(0), request.maxTime));
+        result.planners.push_back(summarize(second.getRecordedExperimentData().planners.at(0), request.maxTime));
         first.appendPlannersOf(second);
         const std::string log = out + "/mrrt_trivial.log";
         if (!first.saveResultsToFile(log.c_str()))
@@ -520,7 +553,12 @@ int main(int argc, char **argv)
                 key(prefix + "_median_s", p->medianTime);
                 if (p->isMrrt)
                     key(prefix + "_mean_nodes", p->means.at("mrrt_nodes"));
+                if (p->isMrrt && p->maxOverrun >= 0.0)
+                    key(prefix + "_max_overrun_ms", 1000.0 * p->maxOverrun);
             }
+    for (const ProblemResult &r : results)
+        if (r.stopLatencyMs >= 0.0)
+            key(r.tag + "_mrrt_stop_latency_ms", r.stopLatencyMs);
     key("runs", runs);
     key("time_limit_s", timeLimit);
     key("seed", seed);

@@ -237,7 +237,7 @@ namespace
         auto ss = std::make_shared<og::SimpleSetup>(space);
         const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
         ss->setStateValidityChecker(std::make_shared<spaces::CollisionValidityChecker>(si, problem.collision));
-        si->setStateValidityCheckingResolution(problem.resolution);
+        si->setStateValidityCheckingResolution(demos::validityResolution(problem, *si->getStateSpace()));
         ob::ScopedState<> start(space);
         space->setConfiguration(start.get(), problem.start);
         ss->setStartState(start);
@@ -260,7 +260,7 @@ namespace
         b.addExperimentParameter("graph_states", "INTEGER", std::to_string(problem.graph->stateCount()));
         b.addExperimentParameter("graph_transitions", "INTEGER", std::to_string(problem.graph->transitionCount()));
         b.addExperimentParameter("crossed_foliation_transitions", "INTEGER", std::to_string(crossed));
-        b.addExperimentParameter("validity_resolution", "REAL", toString(problem.resolution));
+        b.addExperimentParameter("collision_step", "REAL", toString(problem.collisionStep));
     }
 
     void prepare(ot::Benchmark &b)

@@ -64,3 +64,6 @@ ompl_manip_add_test(test_projectors test_projectors.cpp)
 
 # graph layer: Graph of Constraint, GraphStateSpace, Manipulation-RRT
 ompl_manip_add_test(test_constraint_graph test_constraint_graph.cpp)
+# the hand-built manipulation problems (a) planar disc, (b) UR5 bottle, (c) trivial graph
+ompl_manip_add_test(test_manipulation_problems test_manipulation_problems.cpp)
+target_link_libraries(test_manipulation_problems PRIVATE ompl_manip_demo_scenes)

@@ -47,8 +47,10 @@ namespace ompl_manip
             graph::ConstraintGraphPtr graph;
             Eigen::VectorXd start;
             std::vector<Eigen::VectorXd> goals;
-            /** \brief Validity-checking resolution as a fraction of the space's extent. */
-            double resolution{0.005};
+            /** \brief Configuration-space distance between two collision checks along a motion (OMPL's
+                resolution is this over the space's maximum extent: validityResolution()). 0.02 moves
+                the UR5-like arm's gripper by at most about 1.6 cm. */
+            double collisionStep{0.02};
             /** \brief Path-projection parameters for this problem (N_max, …). */
             projection::ProjectorSettings projectorSettings;
         };
@@ -57,6 +59,9 @@ namespace ompl_manip
         ManipulationProblem makePlanarDiscProblem(bool crossedFoliation = true);
         ManipulationProblem makeUr5BottleProblem(bool crossedFoliation = true);
         ManipulationProblem makeUr5TrivialProblem();
+
+        /** \brief The problem's collision step as OMPL's validity-checking resolution for `space`. */
+        double validityResolution(const ManipulationProblem &problem, const ompl::base::StateSpace &space);
 
         /** \brief A SimpleSetup on a GraphStateSpace over the problem's graph: collision validity
             checker, the problem's resolution, GraphMotionValidator, start and goal states (GoalStates). */

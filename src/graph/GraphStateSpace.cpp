@@ -146,9 +146,10 @@ namespace ompl_manip
                 copyState(state, to);
                 return;
             }
-            auto out = configuration(state);
-            const auto qf = configuration(from);
-            const auto qt = configuration(to);
+            // Copies: `state` may be `from` or `to` (OMPL allows overlapping arguments).
+            const Eigen::VectorXd qf = configuration(from);
+            const Eigen::VectorXd qt = configuration(to);
+            const int toGraphState = graphStateOf(to);
             int T = admittingTransition(from, to);
             if (T < 0)
             {
@@ -183,6 +184,7 @@ namespace ompl_manip
                 total += configurationSpace().distance(P[i - 1], P[i]);
             const double target = std::min(t, 1.0) * total;
             double acc = 0.0;
+            auto out = configuration(state);
             out = P.back();
             for (std::size_t i = 1; i < P.size(); ++i)
             {
@@ -199,7 +201,7 @@ namespace ompl_manip
             auto *s = state->as<StateType>();
             s->leaf = -1;
             if (t >= 1.0 && path.success && configurationSpace().distance(P.back(), qt) < 1e-9)
-                s->graphState = graphStateOf(to);
+                s->graphState = toGraphState;
             else
             {
                 const int g = labelState(state);

@@ -287,18 +287,23 @@ namespace ompl_manip
             for (std::size_t i = 1; i < P.size(); ++i)
                 if (!isValid(P[i]))
                     return false;
+            // The samples are those of validPrefix (k / steps on each segment), visited by decreasing
+            // largest power-of-two divisor of k: the middle first, then the quarters, …
             Eigen::VectorXd q(cs.nq());
             for (std::size_t i = 1; i < P.size(); ++i)
             {
                 const double d = cs.distance(P[i - 1], P[i]);
                 const int steps = std::max(1, static_cast<int>(std::ceil(d / resolution)));
-                for (int denominator = 2; denominator / 2 < steps; denominator *= 2)
-                    for (int k = 1; k < denominator; k += 2)
+                int h = 1;
+                while (2 * h < steps)
+                    h *= 2;
+                for (; h >= 1; h /= 2)
+                    for (int k = h; k < steps; k += 2 * h)
                     {
-                        const double t = static_cast<double>(k) / denominator;
                         if (ptc_ && (*ptc_)())
                             return false;
-                        if (!tp.pathProjector().interpolate(P[i - 1], P[i], t, q) || !isValid(q))
+                        if (!tp.pathProjector().interpolate(P[i - 1], P[i], static_cast<double>(k) / steps, q) ||
+                            !isValid(q))
                             return false;
                     }
             }

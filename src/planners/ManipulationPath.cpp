@@ -158,8 +158,14 @@ namespace ompl_manip
             for (const auto &c : densify(step))
             {
                 std::string name = space_->graph().transition(c.transition).name;
-                if (name.find_first_of(",\"") != std::string::npos)
-                    name = "\"" + escaped(name) + "\"";
+                if (name.find_first_of(",\"\n") != std::string::npos)
+                {
+                    // RFC 4180: quoted, inner quotes doubled.
+                    std::string quoted = "\"";
+                    for (char ch : name)
+                        quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+                    name = quoted + "\"";
+                }
                 out << c.segment << "," << name;
                 for (int i = 0; i < c.q.size(); ++i)
                     out << "," << c.q[i];

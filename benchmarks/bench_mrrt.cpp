@@ -1,13 +1,14 @@
 /* bench_mrrt — Manipulation-RRT (planners::MRRT) on the hand-built manipulation problems of
  * demos/scenes/ManipulationProblems.h, against the stock OMPL planner it generalizes.
  *
- *   bench_mrrt [--runs N] [--time T] [--seed S] [--output DIR] [--problems LIST] [--no-plots]
+ *   bench_mrrt [--runs N] [--time T] [--seed S] [--output DIR] [--problems LIST] [--mrrt-only] [--no-plots]
  *
  *   --runs N       runs per planner and problem (default 50)
  *   --time T       time limit of one run in seconds (default 30)
  *   --seed S       ompl::RNG seed (default 1)
  *   --output DIR   results directory (default results/; --out is accepted too)
  *   --problems L   comma-separated subset of planar,bottle,trivial (default all)
+ *   --mrrt-only    on (a) and (b), benchmark MRRT alone (the baselines spend the whole limit)
  *   --no-plots     do not call benchmarks/scripts/plot_benchmark.py
  *
  * Experiments (one ompl::tools::Benchmark each, names without spaces since
@@ -297,7 +298,7 @@ namespace
     /** (a), (b): MRRT, MRRT without crossed foliation and RRTConnect on one GraphStateSpace setup. */
     ProblemResult runGraphProblem(const std::string &tag, const demos::ManipulationProblem &problem,
                                   const ot::Benchmark::Request &request, const std::string &out,
-                                  std::vector<std::string> &logs)
+                                  std::vector<std::string> &logs, bool mrrtOnly)
     {
         og::SimpleSetupPtr ss = demos::makeGraphSetup(problem);
         const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
@@ -313,8 +314,11 @@ namespace
 
         ot::Benchmark b(*ss, "mrrt_" + tag);
         b.addPlanner(mrrt);
-        b.addPlanner(nocf);
-        b.addPlanner(rrtc);
+        if (!mrrtOnly)
+        {
+            b.addPlanner(nocf);
+            b.addPlanner(rrtc);
+        }
         describeGraph(b, problem);
         prepare(b);
         std::cerr << "== mrrt_" << tag << ": MRRT, MRRT_nocf, RRTConnect_graph, " << request.runCount
@@ -328,7 +332,8 @@ namespace
         ProblemResult result{tag, {}};
         for (const auto &planner : b.getRecordedExperimentData().planners)
             result.planners.push_back(summarize(planner, request.maxTime));
-        result.stopLatencyMs = stopLatency(ss, nocf);
+        if (!mrrtOnly)
+            result.stopLatencyMs = stopLatency(ss, nocf);
         return result;
     }
 
@@ -441,7 +446,7 @@ namespace
     {
         std::cerr << "usage: " << program
                   << " [--runs N] [--time SECONDS] [--seed S] [--output DIR] [--problems planar,bottle,trivial]"
-                     " [--no-plots]\n";
+                     " [--mrrt-only] [--no-plots]\n";
     }
 }  // namespace
 
@@ -452,7 +457,7 @@ int main(int argc, char **argv)
     std::string out = "results";
     unsigned long seed = 1;
     std::string problemList = "planar,bottle,trivial";
-    bool plots = true;
+    bool plots = true, mrrtOnly = false;
     // (BenchmarkTools.h's parser only knows --samples/--seed: the flags are parsed here.)
     for (int i = 1; i < argc; ++i)
     {
@@ -469,6 +474,8 @@ int main(int argc, char **argv)
             problemList = argv[++i];
         else if (!std::strcmp(argv[i], "--no-plots"))
             plots = false;
+        else if (!std::strcmp(argv[i], "--mrrt-only"))
+            mrrtOnly = true;
         else
         {
             usage(argv[0]);
@@ -514,9 +521,9 @@ int main(int argc, char **argv)
         for (const std::string &tag : tags)
         {
             if (tag == "planar")
-                results.push_back(runGraphProblem(tag, demos::makePlanarDiscProblem(true), request, out, logs));
+                results.push_back(runGraphProblem(tag, demos::makePlanarDiscProblem(true), request, out, logs, mrrtOnly));
             else if (tag == "bottle")
-                results.push_back(runGraphProblem(tag, demos::makeUr5BottleProblem(true), request, out, logs));
+                results.push_back(runGraphProblem(tag, demos::makeUr5BottleProblem(true), request, out, logs, mrrtOnly));
             else
                 results.push_back(runTrivialProblem(request, out, logs));
         }

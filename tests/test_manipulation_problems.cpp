@@ -262,6 +262,7 @@ TEST(ManipulationProblems, GraphMotionValidatorRefusesMotionsNoTransitionAdmits)
     auto ss = demos::makeGraphSetup(p);
     ss->setup();
     auto space = std::dynamic_pointer_cast<graph::GraphStateSpace>(ss->getStateSpace());
+    EXPECT_NO_THROW(space->sanityChecks());
     ob::ScopedState<> a(space), b(space), c(space);
     space->configuration(a.get()) = p.start;
     space->configuration(b.get()) = p.goals.front();

@@ -288,6 +288,12 @@ namespace ompl_manip
             rank_ = 0;
             if (stacked_.rows() == 0)
                 return 0.0;
+            if (stacked_.rows() == 1)
+            {
+                const double s0 = stacked_.norm();  // one row: its norm is the singular value
+                rank_ = s0 > 1e-12 ? 1 : 0;
+                return rank_ ? s0 : 0.0;
+            }
             if (stacked_.rows() <= stacked_.cols())
             {
                 // σ_i² are the eigenvalues of the small m × m Gram matrix J Jᵀ (several times cheaper

@@ -3,6 +3,7 @@
 #include <ompl/util/Exception.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace ompl_manip
@@ -208,6 +209,14 @@ namespace ompl_manip
                 if (g < 0)
                     s->graphState = graph_->transition(T).state;
             }
+        }
+
+        void GraphStateSpace::sanityChecks() const
+        {
+            const unsigned int flags = ~(ompl::base::StateSpace::STATESPACE_INTERPOLATION |
+                                         ompl::base::StateSpace::STATESPACE_TRIANGLE_INEQUALITY);
+            ompl::base::StateSpace::sanityChecks(std::numeric_limits<double>::epsilon(),
+                                                 std::numeric_limits<float>::epsilon(), flags);
         }
 
         ompl::base::StateSamplerPtr GraphStateSpace::allocDefaultStateSampler() const

@@ -70,6 +70,12 @@ namespace ompl_manip
                              ompl::base::State *state) const override;
             ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
             void printSettings(std::ostream &out) const override;
+            /** \brief OMPL's checks except the geodesic ones (interpolation continued from a midpoint, the
+                triangle inequality through it): between two random states of different leaves no
+                transition admits a motion, and interpolate() falls back to a move on the first state's
+                leaf; along admitted motions it follows a projected path, not an ambient geodesic (as
+                ompl::base::ConstrainedStateSpace also relaxes them). */
+            void sanityChecks() const override;
 
             /** \brief Install the GraphMotionValidator on si (call before si->setup()). */
             static void installMotionValidator(const ompl::base::SpaceInformationPtr &si);

@@ -43,6 +43,7 @@
  * densified solution has at least one jump.
  */
 #include "problems/ConstrainedProblems.h"
+#include "common/BenchmarkTools.h"
 
 #include <ompl_manip/spaces/ContinuousProjectedStateSpace.h>
 
@@ -148,46 +149,26 @@ namespace
         std::size_t geodesics{0}, refused{0};
     };
 
-    template <typename T>
-    T property(const ot::Benchmark::RunProperties &run, const std::string &key, T fallback)
-    {
-        auto it = run.find(key);
-        if (it == run.end() || it->second.empty())
-            return fallback;
-        std::istringstream in(it->second);
-        T value;
-        return (in >> value) ? value : fallback;
-    }
-
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return 0.0;
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
-
     Summary summarize(const ot::Benchmark::PlannerExperiment &planner)
     {
         Summary s;
         for (const auto &run : planner.runs)
         {
-            const bool solved = property<int>(run, "solved BOOLEAN", 0) != 0 &&
-                                property<int>(run, "approximate solution BOOLEAN", 0) == 0;
-            RunRecord r{solved, property<double>(run, "time REAL", 0.0),
-                        property<long>(run, "branch jumps INTEGER", 0) > 0,
-                        property<long>(run, "discontinuities INTEGER", 0) > 0,
-                        property<double>(run, "max constraint violation REAL", 0.0)};
+            const bool solved = benchmarks::runProperty<int>(run, "solved BOOLEAN", 0) != 0 &&
+                                benchmarks::runProperty<int>(run, "approximate solution BOOLEAN", 0) == 0;
+            RunRecord r{solved, benchmarks::runProperty<double>(run, "time REAL", 0.0),
+                        benchmarks::runProperty<long>(run, "branch jumps INTEGER", 0) > 0,
+                        benchmarks::runProperty<long>(run, "discontinuities INTEGER", 0) > 0,
+                        benchmarks::runProperty<double>(run, "max constraint violation REAL", 0.0)};
             s.runs.push_back(r);
             if (solved)
             {
                 s.maxViolation = std::max(s.maxViolation, r.violation);
-                s.maxChordViolation = std::max(s.maxChordViolation, property<double>(run, "max chord violation REAL", 0.0));
-                s.largestStep = std::max(s.largestStep, property<double>(run, "largest step REAL", 0.0));
+                s.maxChordViolation = std::max(s.maxChordViolation, benchmarks::runProperty<double>(run, "max chord violation REAL", 0.0));
+                s.largestStep = std::max(s.largestStep, benchmarks::runProperty<double>(run, "largest step REAL", 0.0));
             }
-            s.geodesics += property<std::size_t>(run, "geodesics INTEGER", 0);
-            s.refused += property<std::size_t>(run, "refused geodesics INTEGER", 0);
+            s.geodesics += benchmarks::runProperty<std::size_t>(run, "geodesics INTEGER", 0);
+            s.refused += benchmarks::runProperty<std::size_t>(run, "refused geodesics INTEGER", 0);
         }
         return s;
     }
@@ -370,7 +351,7 @@ int main(int argc, char **argv)
             std::cout << std::left << std::setw(14) << row.first << std::setw(31)
                       << (std::string(kindName(SpaceKind(k))) + "StateSpace") << std::right << std::fixed
                       << std::setprecision(2) << std::setw(9) << (s.runs.empty() ? 0.0 : double(ok) / s.runs.size())
-                      << std::setprecision(4) << std::setw(11) << median(t) << std::scientific << std::setprecision(2)
+                      << std::setprecision(4) << std::setw(11) << benchmarks::median(t) << std::scientific << std::setprecision(2)
                       << std::setw(12) << s.maxViolation << std::setw(12) << s.maxChordViolation << std::fixed
                       << std::setprecision(4) << std::setw(11) << s.largestStep << std::setw(7) << withJump
                       << std::setw(9) << withDiscontinuity << std::setw(15) << refused.str() << "\n";
@@ -383,8 +364,8 @@ int main(int argc, char **argv)
     auto fraction = [](std::size_t a, std::size_t b) { return b ? double(a) / double(b) : 0.0; };
     std::ostringstream json;
     json << std::setprecision(6) << "{\"ours_success\": " << fraction(solved[1], total[1])
-         << ", \"ompl_success\": " << fraction(solved[0], total[0]) << ", \"ours_median_s\": " << median(times[1])
-         << ", \"ompl_median_s\": " << median(times[0]) << ", \"ours_branch_jumps\": " << jumps[1]
+         << ", \"ompl_success\": " << fraction(solved[0], total[0]) << ", \"ours_median_s\": " << benchmarks::median(times[1])
+         << ", \"ompl_median_s\": " << benchmarks::median(times[0]) << ", \"ours_branch_jumps\": " << jumps[1]
          << ", \"ompl_branch_jumps\": " << jumps[0] << ", \"ours_discontinuities\": " << discontinuous[1]
          << ", \"ompl_discontinuities\": " << discontinuous[0] << ", \"runs\": " << runs << ", \"time_limit_s\": " << timeLimit
          << ", \"problems\": " << problems.size() << "}";

@@ -47,6 +47,7 @@
  * <problem>_mrrt_mean_nodes, with <planner> one of mrrt, nocf, rrtconnect.
  */
 #include "ManipulationProblems.h"
+#include "common/BenchmarkTools.h"
 
 #include <ompl_manip/graph/GraphStateSpace.h>
 #include <ompl_manip/planners/MRRT.h>
@@ -99,27 +100,6 @@ namespace
         std::ostringstream out;
         out << std::setprecision(10) << v;
         return out.str();
-    }
-
-    template <typename T>
-    T property(const ot::Benchmark::RunProperties &run, const std::string &key, T fallback)
-    {
-        auto it = run.find(key);
-        if (it == run.end() || it->second.empty())
-            return fallback;
-        std::istringstream in(it->second);
-        T value;
-        return (in >> value) ? value : fallback;
-    }
-
-    /** The median (mean of the two middle values for an even count; 0 for an empty sample). */
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return 0.0;
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     }
 
     const char *const mrrtCounters[] = {"mrrt_nodes",
@@ -190,14 +170,14 @@ namespace
         for (const auto &run : planner.runs)
         {
             // Success = an exact solution ("solved" is also set for approximate ones).
-            const bool solved = property<int>(run, "solved BOOLEAN", 0) != 0 &&
-                                property<int>(run, "approximate solution BOOLEAN", 0) == 0;
+            const bool solved = benchmarks::runProperty<int>(run, "solved BOOLEAN", 0) != 0 &&
+                                benchmarks::runProperty<int>(run, "approximate solution BOOLEAN", 0) == 0;
             ++s.runs;
             s.solved += solved;
             // Every run counts, solved or not: for an unsolved run the recorded solve time is the
             // time it was given (the time limit), so the median is an upper bound once fewer
             // than half of the runs succeed.
-            times.push_back(property<double>(run, "time REAL", 0.0));
+            times.push_back(benchmarks::runProperty<double>(run, "time REAL", 0.0));
             // How late an unsolved run stopped after its termination condition (the issue asks
             // for 10 ms at most).
             if (!solved)
@@ -205,9 +185,9 @@ namespace
             if (run.count("mrrt_nodes INTEGER"))
                 s.isMrrt = true;
             for (const char *counter : mrrtCounters)
-                sums[counter] += property<double>(run, std::string(counter) + " INTEGER", 0.0);
+                sums[counter] += benchmarks::runProperty<double>(run, std::string(counter) + " INTEGER", 0.0);
         }
-        s.medianTime = median(times);
+        s.medianTime = benchmarks::median(times);
         if (s.isMrrt)
             for (const auto &kv : sums)
                 s.means[kv.first] = s.runs ? kv.second / double(s.runs) : 0.0;

@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace ompl_manip
@@ -22,9 +24,31 @@ namespace ompl_manip
             return v[k];
         }
 
+        /** \brief The median: the middle value, or the mean of the two middle values of an even count
+            (0 for an empty sample). */
         inline double median(std::vector<double> v)
         {
-            return percentile(std::move(v), 0.5);
+            if (v.empty())
+                return 0.0;
+            const std::size_t n = v.size();
+            std::nth_element(v.begin(), v.begin() + n / 2, v.end());
+            const double upper = v[n / 2];
+            if (n % 2)
+                return upper;
+            return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + n / 2));
+        }
+
+        /** \brief A property of an ompl::tools::Benchmark run (a map from "name TYPE" to its text),
+            read as T; `fallback` if missing, empty or unreadable. */
+        template <typename T, typename Properties>
+        T runProperty(const Properties &run, const std::string &key, T fallback)
+        {
+            auto it = run.find(key);
+            if (it == run.end() || it->second.empty())
+                return fallback;
+            std::istringstream in(it->second);
+            T value;
+            return (in >> value) ? value : fallback;
         }
 
         /** \brief `--samples N --seed S` into the given defaults; prints the usage and returns false on

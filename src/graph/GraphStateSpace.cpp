@@ -300,7 +300,7 @@ namespace ompl_manip
         }
 
         GraphMotionValidator::GraphMotionValidator(ompl::base::SpaceInformation *si)
-          : ompl::base::MotionValidator(si), space_(dynamic_cast<const GraphStateSpace *>(si->getStateSpace().get()))
+          : spaces::FoliatedMotionValidator(si), space_(dynamic_cast<const GraphStateSpace *>(si->getStateSpace().get()))
         {
             if (!space_)
                 throw ompl::Exception("GraphMotionValidator: the state space is not a GraphStateSpace");
@@ -356,29 +356,5 @@ namespace ompl_manip
             return ok;
         }
 
-        bool GraphMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
-        {
-            const bool ok = walk(s1, s2, nullptr, nullptr);
-            if (ok)
-                ++valid_;
-            else
-                ++invalid_;
-            return ok;
-        }
-
-        bool GraphMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
-                                               std::pair<ompl::base::State *, double> &lastValid) const
-        {
-            double fraction = 0.0;
-            const bool ok = walk(s1, s2, lastValid.first, &fraction);
-            lastValid.second = fraction;
-            if (!ok && lastValid.first && fraction <= 0.0)
-                space_->copyState(lastValid.first, s1);
-            if (ok)
-                ++valid_;
-            else
-                ++invalid_;
-            return ok;
-        }
     }  // namespace graph
 }  // namespace ompl_manip

@@ -120,18 +120,17 @@ namespace ompl_manip
 
         /** \brief A motion is valid when a transition admits it (GraphStateSpace::admittingTransition),
             its continuous projection reaches the target and the densified path is collision-free. */
-        class GraphMotionValidator : public ompl::base::MotionValidator
+        class GraphMotionValidator : public spaces::FoliatedMotionValidator
         {
         public:
             explicit GraphMotionValidator(const ompl::base::SpaceInformationPtr &si);
             explicit GraphMotionValidator(ompl::base::SpaceInformation *si);
-            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
-            bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
-                             std::pair<ompl::base::State *, double> &lastValid) const override;
+
+        protected:
+            bool walk(const ompl::base::State *s1, const ompl::base::State *s2, ompl::base::State *lastValid,
+                      double *fraction) const override;
 
         private:
-            bool walk(const ompl::base::State *s1, const ompl::base::State *s2, ompl::base::State *lastValid,
-                      double *fraction) const;
             const GraphStateSpace *space_;
         };
     }  // namespace graph

@@ -151,11 +151,14 @@ namespace ompl_manip
             bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                              std::pair<ompl::base::State *, double> &lastValid) const override;
 
+        protected:
+            /** \brief Walk the projected path s1 → s2: whether the whole motion is valid; stores in
+                *fraction (if not null) the parameter (fraction of its length) of the last valid point and
+                that point in lastValid (if not null). Spaces with other motions override it. */
+            virtual bool walk(const ompl::base::State *s1, const ompl::base::State *s2, ompl::base::State *lastValid,
+                              double *fraction) const;
+
         private:
-            /** \brief Walk the projected path; returns the parameter (fraction of its length) of the last
-                valid point and stores that point in lastValid (if not null). */
-            bool walk(const ompl::base::State *s1, const ompl::base::State *s2, ompl::base::State *lastValid,
-                      double *fraction) const;
             const FoliatedStateSpace *space_;
         };
     }  // namespace spaces

@@ -44,6 +44,7 @@
  */
 #include "problems/ConstrainedProblems.h"
 #include "common/BenchmarkTools.h"
+#include "common/ComparisonBenchmark.h"
 
 #include <ompl_manip/spaces/ContinuousProjectedStateSpace.h>
 
@@ -83,20 +84,6 @@ namespace
     {
         return kind == SpaceKind::Projected ? "Projected" : "ContinuousProjected";
     }
-
-    /** A Benchmark that can take over the planners of another one on the same problem, so that one
-        log (written by OMPL) holds both planners of an experiment. */
-    class ComparisonBenchmark : public ot::Benchmark
-    {
-    public:
-        using ot::Benchmark::Benchmark;
-        void appendPlannersOf(const ot::Benchmark &other)
-        {
-            const CompleteExperiment &o = other.getRecordedExperimentData();
-            exp_.planners.insert(exp_.planners.end(), o.planners.begin(), o.planners.end());
-            exp_.totalDuration += o.totalDuration;
-        }
-    };
 
     /** One problem set up on one kind of space, the way OMPL's constrained demos do it. */
     struct Setup
@@ -250,7 +237,7 @@ int main(int argc, char **argv)
         const auto &problem = problems[p];
         std::array<Setup, 2> setups = {makeSetup(problem, SpaceKind::Projected),
                                        makeSetup(problem, SpaceKind::ContinuousProjected)};
-        ComparisonBenchmark first(*setups[0].ss, problem.name);
+        benchmarks::ComparisonBenchmark first(*setups[0].ss, problem.name);
         ot::Benchmark second(*setups[1].ss, problem.name);
         std::array<ot::Benchmark *, 2> benches = {&first, &second};
         for (std::size_t k = 0; k < 2; ++k)

@@ -48,6 +48,7 @@
  */
 #include "ManipulationProblems.h"
 #include "common/BenchmarkTools.h"
+#include "common/ComparisonBenchmark.h"
 
 #include <ompl_manip/graph/GraphStateSpace.h>
 #include <ompl_manip/planners/MRRT.h>
@@ -81,20 +82,6 @@ namespace ot = ompl::tools;
 
 namespace
 {
-    /** A Benchmark that can take over the planners of another one on the same problem, so that one
-        log (written by OMPL) holds the planners of two setups. */
-    class ComparisonBenchmark : public ot::Benchmark
-    {
-    public:
-        using ot::Benchmark::Benchmark;
-        void appendPlannersOf(const ot::Benchmark &other)
-        {
-            const CompleteExperiment &o = other.getRecordedExperimentData();
-            exp_.planners.insert(exp_.planners.end(), o.planners.begin(), o.planners.end());
-            exp_.totalDuration += o.totalDuration;
-        }
-    };
-
     std::string toString(double v)
     {
         std::ostringstream out;
@@ -334,7 +321,7 @@ namespace
         plainSetup->setPlanner(rrtc);
         plainSetup->setup();
 
-        ComparisonBenchmark first(*graphSetup, "mrrt_trivial");
+        benchmarks::ComparisonBenchmark first(*graphSetup, "mrrt_trivial");
         ot::Benchmark second(*plainSetup, "mrrt_trivial");
         first.addPlanner(mrrt);
         second.addPlanner(rrtc);

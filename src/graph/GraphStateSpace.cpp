@@ -172,8 +172,12 @@ namespace ompl_manip
                 copyState(state, from);
                 return;
             }
+            // One workspace, the leaf set once, for the path and the point on it.
+            auto ws = workspace();
+            auto &tp = transitionProjector(*ws, T);
+            tp.setLeafFrom(qf);
             projection::PathProjection path;
-            projectAlong(T, qf, qt, path);
+            tp.projectPath(qf, qt, path);
             const auto &P = path.points;
             if (P.size() < 2 || t <= 0.0)
             {
@@ -193,7 +197,9 @@ namespace ompl_manip
                 if (acc + d >= target)
                 {
                     const double local = d > 0.0 ? std::min(1.0, (target - acc) / d) : 1.0;
-                    if (!interpolateAlong(T, qf, P[i - 1], P[i], local, out))
+                    if (local >= 1.0)
+                        out = P[i];
+                    else if (!tp.pathProjector().interpolate(P[i - 1], P[i], local, out))
                         out = P[i - 1];
                     break;
                 }
@@ -315,8 +321,12 @@ namespace ompl_manip
             if (T < 0)
                 return false;
             const auto q1 = space_->configuration(s1);
+            // One workspace and the leaf set once for the whole walk (not per sample).
+            auto ws = space_->workspace();
+            auto &tp = space_->transitionProjector(*ws, T);
+            tp.setLeafFrom(q1);
             projection::PathProjection path;
-            const bool reached = space_->projectAlong(T, q1, space_->configuration(s2), path);
+            const bool reached = tp.projectPath(q1, space_->configuration(s2), path);
             const auto &P = path.points;
             const auto &cs = space_->configurationSpace();
             const double resolution = si_->getStateValidityCheckingResolution() * space_->getMaximumExtent();
@@ -335,7 +345,8 @@ namespace ompl_manip
                 for (int k = 1; k <= steps; ++k)
                 {
                     const double t = static_cast<double>(k) / steps;
-                    if (!space_->interpolateAlong(T, q1, P[i - 1], P[i], t, q) || !si_->isValid(scratch))
+                    const bool onPath = k == steps ? (q = P[i], true) : tp.pathProjector().interpolate(P[i - 1], P[i], t, q);
+                    if (!onPath || !si_->isValid(scratch))
                     {
                         valid = false;
                         break;

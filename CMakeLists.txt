@@ -63,6 +63,13 @@ set(OMPL_MANIP_SOURCES
   src/graph/ConstraintGraph.cpp
   src/graph/GraphStateSpace.cpp
   src/spaces/ContinuousProjectedStateSpace.cpp
+  src/affordance/Documentation.cpp
+  src/affordance/GraspConstraints.cpp
+  src/affordance/PlacementFunction.cpp
+  src/affordance/GraphFactory.cpp
+  src/tools/ManipulationProblem.cpp
+  src/tools/Scenario.cpp
+  src/tools/BenchmarkRunner.cpp
 )
 add_library(ompl_manip SHARED ${OMPL_MANIP_SOURCES})
 target_include_directories(ompl_manip PUBLIC

@@ -26,11 +26,7 @@
 #ifndef OMPL_MANIP_DEMOS_MANIPULATION_PROBLEMS_
 #define OMPL_MANIP_DEMOS_MANIPULATION_PROBLEMS_
 
-#include <ompl_manip/collision/CollisionScene.h>
-#include <ompl_manip/graph/GraphStateSpace.h>
-#include <ompl_manip/model/Device.h>
-
-#include <ompl/geometric/SimpleSetup.h>
+#include <ompl_manip/tools/ManipulationProblem.h>
 
 #include <string>
 #include <vector>
@@ -39,34 +35,15 @@ namespace ompl_manip
 {
     namespace demos
     {
-        struct ManipulationProblem
-        {
-            std::string name;  ///< "planar", "bottle", "trivial"
-            model::DevicePtr device;
-            collision::CollisionScenePtr collision;
-            graph::ConstraintGraphPtr graph;
-            Eigen::VectorXd start;
-            std::vector<Eigen::VectorXd> goals;
-            /** \brief Configuration-space distance between two collision checks along a motion (OMPL's
-                resolution is this over the space's maximum extent: validityResolution()). 0.02 moves
-                the UR5-like arm's gripper by at most about 1.6 cm. */
-            double collisionStep{0.02};
-            /** \brief Path-projection parameters for this problem (N_max, …). */
-            projection::ProjectorSettings projectorSettings;
-        };
+        using tools::ManipulationProblem;
+        using tools::makeGraphSetup;
+        using tools::validityResolution;
 
         /** \param crossedFoliation add the crossed-foliation transitions (MRRT can also switch them off) */
         ManipulationProblem makePlanarDiscProblem(bool crossedFoliation = true);
         ManipulationProblem makeUr5BottleProblem(bool crossedFoliation = true);
         ManipulationProblem makeUr5TrivialProblem();
 
-        /** \brief The problem's collision step as OMPL's validity-checking resolution for `space`. */
-        double validityResolution(const ManipulationProblem &problem, const ompl::base::StateSpace &space);
-
-        /** \brief A SimpleSetup on a GraphStateSpace over the problem's graph: collision validity
-            checker, the problem's resolution, GraphMotionValidator, start and goal states (GoalStates). */
-        ompl::geometric::SimpleSetupPtr makeGraphSetup(const ManipulationProblem &problem,
-                                                       projection::ProjectorType projector = projection::ProjectorType::Progressive);
     }  // namespace demos
 }  // namespace ompl_manip
 

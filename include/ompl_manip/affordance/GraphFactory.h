@@ -1,0 +1,149 @@
+/* ompl_manip — automatic constraint-graph generation (thesis Sec. 4.2, Alg. 4.1–4.4).
+ *
+ * Input: a device holding the models, and the documentation of each model. A model with at
+ * least one handle is an object. An object whose root joint is floating or planar is placed on
+ * contact surfaces when no gripper holds it (its contact polygons against those of every other
+ * model); an object with a fixed root (a drawer, a door) is always "placed": its joints stay
+ * still when nobody holds it. Grippers come from every model's documentation.
+ *
+ * States (Alg. 4.1, 4.2): one per injective mapping "some grippers → handles" allowed by the
+ * rules, enumerated by increasing number of grasps, named "ur5/gripper > ball/handle" (pairs
+ * joined by ", "; "free" when nobody grasps). A configuration in the intersection of a state with
+ * n grasps and one with n+1 grasps belongs to the latter (Sec. 3.1.1: a state included in another
+ * has the higher priority), so the factory registers states in the graph by *decreasing* number
+ * of grasps (ConstraintGraph: first added wins); their enumeration order is kept in the names'
+ * creationOrder output of build().
+ *
+ * Transitions between a state S0 and the state S1 with one more grasp g > h (Alg. 4.3, 4.4):
+ *  - Guidance::None (Table 3.1, first column): "g > h" from S0 to S1 in S0 on S0's
+ *    parametrization, "g < h" from S1 to S0 in S1 on S1's, and their crossed-foliation copies;
+ *  - Guidance::States (second column): the way-point states of Table 4.1 — "g > h | pregrasp",
+ *    "g > h | intersec" (grasp and placement), "g > h | preplace" — as plain states, and the
+ *    transitions of Table 4.2 between them ("g > h | 01" … "g > h | 43") as plain transitions;
+ *  - Guidance::Waypoints (third column): the same states and transitions, internal to the two
+ *    way-point transitions "g > h" (S0 → S1) and "g < h" (S1 → S0), plus their crossed-foliation
+ *    copies "g > h (cf)" (first step crossing the grasp foliation) and "g < h (cf)" (first step
+ *    crossing the placement foliation).
+ * When the object of h is already held, or is not placeable (fixed root), the placement way-points
+ * are dropped (Sec. 4.2.2): S0 → pregrasp → S1. Every state has a loop "loop | <state>" on its own
+ * parametrization. Crossed-foliation copies (names ending in " (cf)") are made only where the
+ * crossing foliation is not trivial, and only with crossedFoliation on.
+ */
+#ifndef OMPL_MANIP_AFFORDANCE_GRAPH_FACTORY_
+#define OMPL_MANIP_AFFORDANCE_GRAPH_FACTORY_
+
+#include "ompl_manip/affordance/ManipulationConstraints.h"
+#include "ompl_manip/graph/ConstraintGraph.h"
+
+#include <map>
+
+namespace ompl_manip
+{
+    namespace affordance
+    {
+        /** \brief The three graphs of Table 3.1. */
+        enum class Guidance
+        {
+            None,      ///< (A) the bare states and transitions
+            States,    ///< (B) way-point states as plain states and transitions
+            Waypoints  ///< (C) way-point transitions
+        };
+        const char *guidanceName(Guidance guidance);  // "none", "states", "waypoint"
+        /** \brief From "none" | "states" | "waypoint" (also "A" | "B" | "C"); throws std::invalid_argument. */
+        Guidance guidanceFromName(const std::string &name);
+
+        /** \brief Allow or forbid the pairs whose gripper and handle names ("model/name") both match
+            the ECMAScript regular expressions (whole-name match). The first rule matching a pair
+            decides; a pair no rule matches is allowed. */
+        struct Rule
+        {
+            std::string gripper{".*"};
+            std::string handle{".*"};
+            bool allow{true};
+        };
+
+        struct GraphFactoryOptions
+        {
+            Guidance guidance{Guidance::Waypoints};
+            bool crossedFoliation{true};
+            /** Gap kept between placed polygons (m): resting is then not a collision. */
+            double placementMargin{0.002};
+            double loopWeight{1.0};        ///< weight of the loop transitions
+            double transitionWeight{1.0};  ///< weight of every other choosable transition
+        };
+
+        class GraphFactory
+        {
+        public:
+            explicit GraphFactory(model::DevicePtr device);
+
+            /** \brief Register the documentation of a model already in the device: adds the frames of its
+                grippers ("model/gripper"), handles and contacts. Throws DocumentationError naming the
+                file, element and value if a link is unknown or a name is used twice. */
+            void addDocumentation(const std::string &model, const Documentation &documentation);
+            void addRule(const Rule &rule);
+            void setRules(std::vector<Rule> rules);
+            const std::vector<Rule> &rules() const
+            {
+                return rules_;
+            }
+
+            /** \brief Build a graph (validated). Throws std::invalid_argument on an inconsistent world (a
+                placeable object without contact surface, no support for it, a bad rule pattern).
+                creationOrder (if given) receives the state names in the order Alg. 4.1 creates them. */
+            graph::ConstraintGraphPtr build(const GraphFactoryOptions &options = GraphFactoryOptions(),
+                                            std::vector<std::string> *creationOrder = nullptr) const;
+
+            /** \brief Names "model/name". */
+            const std::vector<std::string> &grippers() const
+            {
+                return gripperNames_;
+            }
+            const std::vector<std::string> &handles() const
+            {
+                return handleNames_;
+            }
+            /** \brief Models with handles. */
+            std::vector<std::string> objects() const;
+            /** \brief Whether a pair passes the rules (and the gripper and handle are of different models). */
+            bool allowed(const std::string &gripper, const std::string &handle) const;
+            /** \brief The grasp constraints of a pair (built on demand; throws std::invalid_argument on
+                an unknown name). */
+            GraspConstraints graspConstraints(const std::string &gripper, const std::string &handle) const;
+            /** \brief The placement constraints of a placeable object, null pointers if it is not placeable. */
+            PlacementConstraints placementConstraints(const std::string &object, double margin) const;
+            /** \brief Whether the object has a floating or planar root joint. */
+            bool placeable(const std::string &object) const;
+            /** \brief Documentation of a model (throws std::invalid_argument if none was added). */
+            const Documentation &documentation(const std::string &model) const;
+            const model::DevicePtr &device() const
+            {
+                return device_;
+            }
+
+        private:
+            struct GripperEntry
+            {
+                std::string name, model;
+                int frame;
+                double clearance;
+            };
+            struct HandleEntry
+            {
+                std::string name, model;
+                int frame;
+                double clearance;
+                HandleType type;
+            };
+            model::DevicePtr device_;
+            std::map<std::string, Documentation> documentation_;
+            std::vector<GripperEntry> grippers_;
+            std::vector<HandleEntry> handles_;
+            std::vector<std::string> gripperNames_, handleNames_;
+            std::map<std::string, std::vector<ContactPolygon>> contacts_;  // by model
+            std::vector<Rule> rules_;
+        };
+    }  // namespace affordance
+}  // namespace ompl_manip
+
+#endif

@@ -1,0 +1,181 @@
+/* ompl_manip — scenario files (YAML, yaml-cpp): a manipulation problem and its benchmark.
+ *
+ *   name: ur5_ball_in_box                  # experiment name (letters, digits, _ -)
+ *   models:                                # in order; paths relative to the scenario file
+ *     - name: ur5
+ *       urdf: ../../demos/models/ur5.urdf
+ *       documentation: ../../demos/models/ur5.srdf    # optional
+ *       root_joint: fixed                  # fixed (default) | planar | floating
+ *       pose: {xyz: [-0.25, 0, 0.75], rpy: [0, 0, 3.14159]}   # root joint frame in the world
+ *       bounds: {lower: [-1, -1, 0], upper: [1, 1, 2]}        # planar / floating: translation bounds
+ *   disable_collisions:                    # optional, pairs of device link names
+ *     - [ur5/left_finger_link, ball/base_link]
+ *   rules:                                 # optional (affordance::Rule): first match decides
+ *     - {gripper: "ur5/.*", handle: "ball/.*", allow: true}
+ *   graph:                                 # optional
+ *     crossed_foliation: true
+ *     placement_margin: 0.002
+ *     collision_step: 0.02                 # configuration-space distance between collision checks
+ *     max_points_per_unit_length: 20       # N_max of the path projectors
+ *   start:
+ *     joints: {ur5/shoulder_pan_joint: 0.0, ...}   # by device joint name; others neutral
+ *     objects:                             # an object's root pose, or the pose a grasp gives it
+ *       ball: {xyz: [0.3, 0, 0.792], rpy: [0, 0, 0]}
+ *   goal:                                  # one configuration, or a list of them
+ *     joints: {...}
+ *     objects:
+ *       ball: {grasp: "ur5/gripper > ball/handle"}     # the pose that puts the handle in the gripper
+ *   planners:                              # benchmarked in this order
+ *     - name: MRRT_waypoint                # unique; appears in the .log and the plots
+ *       type: MRRT                         # MRRT | RRTConnect | RRT | KPIECE1 | PRM | BiTRRT | ContinuousRRT? see plannerTypes()
+ *       graph: waypoint                    # none | states | waypoint (affordance::Guidance)
+ *       parameters: {range: 0}             # OMPL planner parameters (ParamSet), as strings
+ *   time_limit: 10                         # seconds per run
+ *   runs: 20
+ *   seed: 1
+ *   output: results/ur5_ball_in_box        # relative to the current directory
+ *
+ * loadScenario() checks the syntax (types, required keys, unknown keys, values in range) and
+ * throws ScenarioError naming the file, the key path ("planners[1].graph") and the value.
+ * buildScenario() then loads the world and checks it against the documentation: unknown file,
+ * gripper, handle, joint or model; a start in no graph state; a goal object off every contact
+ * surface; start or goal in collision.
+ */
+#ifndef OMPL_MANIP_TOOLS_SCENARIO_
+#define OMPL_MANIP_TOOLS_SCENARIO_
+
+#include "ompl_manip/affordance/GraphFactory.h"
+#include "ompl_manip/tools/ManipulationProblem.h"
+
+#include <ompl/base/Planner.h>
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ompl_manip
+{
+    namespace tools
+    {
+        class ScenarioError : public std::runtime_error
+        {
+        public:
+            using std::runtime_error::runtime_error;
+        };
+
+        struct ModelSpec
+        {
+            std::string name;
+            std::string urdf;           ///< absolute path
+            std::string documentation;  ///< absolute path, empty if none
+            model::JointType rootJoint{model::JointType::Fixed};
+            model::Transform pose;
+            Eigen::Vector3d lower{-2.0, -2.0, -2.0}, upper{2.0, 2.0, 2.0};
+        };
+
+        /** \brief The pose of an object's root: given, or the one that makes a grasp exact. */
+        struct ObjectPlacement
+        {
+            std::optional<model::Transform> pose;
+            std::string grasp;  ///< "gripper > handle" when pose is empty
+        };
+
+        struct ConfigurationSpec
+        {
+            std::map<std::string, double> joints;
+            std::map<std::string, ObjectPlacement> objects;
+        };
+
+        struct PlannerSpec
+        {
+            std::string name;
+            std::string type;
+            affordance::Guidance graph{affordance::Guidance::Waypoints};
+            std::map<std::string, std::string> parameters;
+        };
+
+        struct Scenario
+        {
+            std::string file;       ///< the scenario file (absolute)
+            std::string name;
+            std::vector<ModelSpec> models;
+            std::vector<std::pair<std::string, std::string>> disabledCollisions;
+            std::vector<affordance::Rule> rules;
+            bool crossedFoliation{true};
+            double placementMargin{0.002};
+            double collisionStep{0.02};
+            double maxPointsPerUnitLength{20.0};
+            ConfigurationSpec start;
+            std::vector<ConfigurationSpec> goals;
+            std::vector<PlannerSpec> planners;
+            double timeLimit{10.0};
+            unsigned int runs{10};
+            unsigned int seed{1};
+            std::string output;  ///< as written (relative to the working directory)
+        };
+
+        /** \brief Parse and check a scenario file (syntax and values; no model is loaded). */
+        Scenario loadScenario(const std::string &file);
+        /** \brief Same from a string; relative paths are resolved against `directory`. */
+        Scenario loadScenarioString(const std::string &yaml, const std::string &sourceName, const std::string &directory);
+
+        /** \brief A scenario's world, loaded and checked: one device and collision scene shared by the
+            problems of every guidance. */
+        class ScenarioWorld
+        {
+        public:
+            /** \brief Loads URDFs and documentation, builds the collision scene, the factory, the start
+                and goal configurations; throws ScenarioError (naming the file, key and value) on any
+                inconsistency, including a start or goal that satisfies no state of the graph. */
+            explicit ScenarioWorld(Scenario scenario);
+
+            const Scenario &scenario() const
+            {
+                return scenario_;
+            }
+            const model::DevicePtr &device() const
+            {
+                return device_;
+            }
+            const collision::CollisionScenePtr &collision() const
+            {
+                return collision_;
+            }
+            const affordance::GraphFactory &factory() const
+            {
+                return *factory_;
+            }
+            const Eigen::VectorXd &start() const
+            {
+                return start_;
+            }
+            const std::vector<Eigen::VectorXd> &goals() const
+            {
+                return goals_;
+            }
+            /** \brief The problem with the graph of one guidance (graphs are built once per guidance). */
+            ManipulationProblem problem(affordance::Guidance guidance);
+
+        private:
+            Scenario scenario_;
+            model::DevicePtr device_;
+            collision::CollisionScenePtr collision_;
+            std::shared_ptr<affordance::GraphFactory> factory_;
+            Eigen::VectorXd start_;
+            std::vector<Eigen::VectorXd> goals_;
+            std::map<affordance::Guidance, graph::ConstraintGraphPtr> graphs_;
+        };
+
+        /** \brief Planner types a scenario may name. */
+        std::vector<std::string> plannerTypes();
+        /** \brief A planner of a type on `si`, its name and parameters set; throws ScenarioError on an
+            unknown type or parameter (naming the planner, the parameter and the value). */
+        ompl::base::PlannerPtr makePlanner(const PlannerSpec &spec, const ompl::base::SpaceInformationPtr &si,
+                                           const std::string &scenarioFile = "");
+    }  // namespace tools
+}  // namespace ompl_manip
+
+#endif

@@ -80,6 +80,14 @@ target_link_libraries(ompl_manip PUBLIC
   ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${urdfdom_LIBRARIES}
   PRIVATE assimp::assimp tinyxml2::tinyxml2 yaml-cpp Boost::filesystem)
 
+# The command-line program: plan, benchmark and draw the graphs of a scenario file.
+add_executable(ompl-manip src/tools/ompl_manip_main.cpp)
+target_link_libraries(ompl-manip PRIVATE ompl_manip yaml-cpp)
+
+# The benchmark runner finds benchmarks/scripts/plot_benchmark.py in the source tree.
+set_property(SOURCE src/tools/BenchmarkRunner.cpp APPEND PROPERTY
+  COMPILE_DEFINITIONS OMPL_MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The demo scenes library is needed by benchmarks and tests too.
 if(TRUE)
   add_subdirectory(demos)
@@ -93,4 +101,5 @@ if(OMPL_MANIP_BUILD_TESTS)
 endif()
 
 install(TARGETS ompl_manip LIBRARY DESTINATION lib)
+install(TARGETS ompl-manip RUNTIME DESTINATION bin)
 install(DIRECTORY include/ompl_manip DESTINATION include)

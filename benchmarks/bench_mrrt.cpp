@@ -33,7 +33,8 @@
  * Every run of an MRRT planner gets these run properties (columns of the runs table):
  *   "mrrt_nodes INTEGER"                     roadmap nodes (MRRT::nodeCount())
  *   "mrrt_components INTEGER"                connected components of the roadmap
- *   and, summed over the graph's transitions (MRRT::transitionStatistics()):
+ *   and, summed over the graph's transitions (MRRT::transitionStatistics()), as
+ *   tools::addMrrtRunProperties (ompl_manip/tools/BenchmarkRunner.h) records them:
  *   "mrrt_attempts INTEGER", "mrrt_projection_failures INTEGER",
  *   "mrrt_path_projection_failures INTEGER", "mrrt_collisions INTEGER",
  *   "mrrt_extension_successes INTEGER", "mrrt_connections INTEGER".
@@ -89,45 +90,10 @@ namespace
         return out.str();
     }
 
-    const char *const mrrtCounters[] = {"mrrt_nodes",
-                                        "mrrt_components",
-                                        "mrrt_attempts",
-                                        "mrrt_projection_failures",
-                                        "mrrt_path_projection_failures",
-                                        "mrrt_collisions",
-                                        "mrrt_extension_successes",
-                                        "mrrt_connections"};
-
     /** Pre-run event: every run starts from an empty planner. */
     void clearPlanner(const ob::PlannerPtr &planner)
     {
         planner->clear();
-    }
-
-    /** Post-run event: MRRT's roadmap size and the totals of its per-transition counters. */
-    void addMrrtProperties(const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
-    {
-        auto mrrt = std::dynamic_pointer_cast<planners::MRRT>(planner);
-        if (!mrrt)
-            return;
-        planners::TransitionStatistics total;
-        for (const planners::TransitionStatistics &t : mrrt->transitionStatistics())
-        {
-            total.attempts += t.attempts;
-            total.projectionFailures += t.projectionFailures;
-            total.pathProjectionFailures += t.pathProjectionFailures;
-            total.collisions += t.collisions;
-            total.successes += t.successes;
-            total.connections += t.connections;
-        }
-        run["mrrt_nodes INTEGER"] = std::to_string(mrrt->nodeCount());
-        run["mrrt_components INTEGER"] = std::to_string(mrrt->componentCount());
-        run["mrrt_attempts INTEGER"] = std::to_string(total.attempts);
-        run["mrrt_projection_failures INTEGER"] = std::to_string(total.projectionFailures);
-        run["mrrt_path_projection_failures INTEGER"] = std::to_string(total.pathProjectionFailures);
-        run["mrrt_collisions INTEGER"] = std::to_string(total.collisions);
-        run["mrrt_extension_successes INTEGER"] = std::to_string(total.successes);
-        run["mrrt_connections INTEGER"] = std::to_string(total.connections);
     }
 
     /** What the recorded experiment data says about one planner. */
@@ -171,8 +137,8 @@ namespace
                 s.maxOverrun = std::max(s.maxOverrun, times.back() - timeLimit);
             if (run.count("mrrt_nodes INTEGER"))
                 s.isMrrt = true;
-            for (const char *counter : mrrtCounters)
-                sums[counter] += benchmarks::runProperty<double>(run, std::string(counter) + " INTEGER", 0.0);
+            for (const std::string &counter : tools::mrrtRunProperties())
+                sums[counter] += benchmarks::runProperty<double>(run, counter + " INTEGER", 0.0);
         }
         s.medianTime = benchmarks::median(times);
         if (s.isMrrt)
@@ -234,7 +200,7 @@ namespace
     void prepare(ot::Benchmark &b)
     {
         b.setPreRunEvent(&clearPlanner);
-        b.setPostRunEvent(&addMrrtProperties);
+        b.setPostRunEvent(&tools::addMrrtRunProperties);
     }
 
     /** How late MRRT returns after its termination condition fires. ompl::tools::Benchmark's own
@@ -398,7 +364,7 @@ namespace
                 const int widths[] = {10, 7, 10, 10, 10, 10, 10, 9};  // as the header's
                 for (std::size_t k = 0; k < 8; ++k)
                     if (p.isMrrt)
-                        std::cout << std::setw(widths[k]) << p.means.at(mrrtCounters[k]);
+                        std::cout << std::setw(widths[k]) << p.means.at(tools::mrrtRunProperties()[k]);
                     else
                         std::cout << std::setw(widths[k]) << "-";
                 std::cout << std::defaultfloat << "\n";

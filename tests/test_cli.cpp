@@ -1,1 +1,387 @@
-// placeholder: tests of issue 6
+/* Tests of the command-line program `ompl-manip` (src/tools/ompl_manip_main.cpp) and, through it,
+ * of tools::BenchmarkRunner: the built binary is run on tests/data/tiny_ball.yaml, each test in a
+ * fresh temporary directory. No assertion on time or on whether a planner succeeds. */
+#include <ompl_manip/tools/Scenario.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef OMPL_MANIP_CLI
+#error "OMPL_MANIP_CLI (path of the ompl-manip executable) is not defined"
+#endif
+
+namespace fs = std::filesystem;
+using testing::HasSubstr;
+
+namespace
+{
+    const std::string cli = OMPL_MANIP_CLI;
+    const std::string tinyScenario = std::string(OMPL_MANIP_SOURCE_DIR) + "/tests/data/tiny_ball.yaml";
+
+    std::string quote(const std::string &text)
+    {
+        std::string out = "'";
+        for (char c : text)
+            out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+        return out + "'";
+    }
+
+    std::string readFile(const fs::path &path)
+    {
+        std::ifstream in(path);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    std::vector<std::string> lines(const std::string &text)
+    {
+        std::vector<std::string> out;
+        std::istringstream in(text);
+        for (std::string line; std::getline(in, line);)
+            out.push_back(line);
+        return out;
+    }
+
+    bool haveCommand(const std::string &name)
+    {
+        return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;
+    }
+
+    struct Result
+    {
+        int status{-1};
+        std::string out, err;
+    };
+
+    /** A fresh temporary directory per test (kept if the test failed). */
+    class CliTest : public testing::Test
+    {
+    protected:
+        void SetUp() override
+        {
+            static std::atomic<int> counter{0};
+            const auto *info = testing::UnitTest::GetInstance()->current_test_info();
+            dir_ = fs::temp_directory_path() /
+                   ("ompl_manip_test_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()) + "_" +
+                    std::to_string(counter++));
+            fs::remove_all(dir_);
+            fs::create_directories(dir_);
+        }
+        void TearDown() override
+        {
+            if (!HasFailure())
+                fs::remove_all(dir_);
+            else
+                std::cerr << "test outputs kept in " << dir_ << "\n";
+        }
+
+        /** Run `ompl-manip ARGS` in the temporary directory; stdout and stderr captured. */
+        Result run(const std::string &args)
+        {
+            const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+            const std::string command = "cd " + quote(dir_.string()) + " && " + quote(cli) + " " + args + " > " +
+                                        quote(out.string()) + " 2> " + quote(err.string());
+            const int raw = std::system(command.c_str());
+            Result r;
+            r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+            r.out = readFile(out);
+            r.err = readFile(err);
+            return r;
+        }
+
+        fs::path dir_;
+    };
+
+    int countMatches(const std::string &text, const std::regex &re)
+    {
+        return static_cast<int>(std::distance(std::sregex_iterator(text.begin(), text.end(), re), std::sregex_iterator()));
+    }
+}  // namespace
+
+TEST_F(CliTest, HelpListsEveryVerbAndOption)
+{
+    for (const std::string args : {"--help", "-h", "help"})
+    {
+        const Result r = run(args);
+        EXPECT_EQ(r.status, 0) << args;
+        for (const char *word : {"plan", "benchmark", "graph", "SCENARIO", "--planner", "--time", "--seed", "--output",
+                                 "--runs", "--no-plots", "--guidance", "--help", "Scenario.h", "README"})
+            EXPECT_THAT(r.out, HasSubstr(word)) << args;
+        for (const char *file : {"_path.json", ".log", ".db", ".png", ".json", ".dot"})
+            EXPECT_THAT(r.out, HasSubstr(file)) << args;
+    }
+    const std::map<std::string, std::vector<std::string>> verbOptions{
+        {"plan", {"--planner", "--time", "--seed", "--output"}},
+        {"benchmark", {"--runs", "--time", "--seed", "--output", "--no-plots"}},
+        {"graph", {"--guidance", "--output"}}};
+    for (const auto &verb : verbOptions)
+        for (const std::string &args : {verb.first + " --help", "help " + verb.first})
+        {
+            const Result r = run(args);
+            EXPECT_EQ(r.status, 0) << args;
+            EXPECT_THAT(r.out, HasSubstr("usage: ompl-manip " + verb.first)) << args;
+            for (const std::string &option : verb.second)
+                EXPECT_THAT(r.out, HasSubstr(option)) << args;
+        }
+}
+
+TEST_F(CliTest, UnknownVerbOrOptionExitsTwo)
+{
+    Result r = run("frobnicate " + quote(tinyScenario));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr("ompl-manip: "));
+    EXPECT_THAT(r.err, HasSubstr("frobnicate"));
+    EXPECT_THAT(r.err, HasSubstr("--help"));
+    EXPECT_TRUE(r.out.empty());
+
+    r = run("");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr("--help"));
+
+    r = run("plan " + quote(tinyScenario) + " --bogus 3");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr("--bogus"));
+    EXPECT_THAT(r.err, HasSubstr("plan --help"));
+
+    // An option of another verb, a bad number, a missing value, a missing scenario argument.
+    for (const std::string &args : std::vector<std::string>{"graph " + quote(tinyScenario) + " --runs 2",
+                                   "benchmark " + quote(tinyScenario) + " --runs two",
+                                   "benchmark " + quote(tinyScenario) + " --time -1",
+                                   "plan " + quote(tinyScenario) + " --seed 0", "plan " + quote(tinyScenario) + " --time",
+                                   "graph " + quote(tinyScenario) + " --guidance sideways", "plan"})
+    {
+        r = run(args);
+        EXPECT_EQ(r.status, 2) << args;
+        EXPECT_THAT(r.err, HasSubstr("ompl-manip: ")) << args;
+        EXPECT_EQ(lines(r.err).size(), 1u) << args << "\n" << r.err;
+    }
+}
+
+TEST_F(CliTest, MissingScenarioFileExitsTwoNamingIt)
+{
+    const std::string missing = (dir_ / "no_such_dir" / "missing_scenario.yaml").string();
+    for (const std::string verb : {"plan", "benchmark", "graph"})
+    {
+        const Result r = run(verb + " " + quote(missing));
+        EXPECT_EQ(r.status, 2) << verb;
+        EXPECT_THAT(r.err, HasSubstr("ompl-manip: ")) << verb;
+        EXPECT_THAT(r.err, HasSubstr(missing)) << verb;
+    }
+}
+
+TEST_F(CliTest, BadScenarioExitsTwoWithOneLine)
+{
+    std::string yaml = readFile(tinyScenario);
+    yaml = std::regex_replace(yaml, std::regex("graph: waypoint"), "graph: sideways");
+    yaml = std::regex_replace(yaml, std::regex(R"(\.\./\.\./demos/models/)"),
+                              std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/");
+    const fs::path bad = dir_ / "bad.yaml";
+    std::ofstream(bad) << yaml;
+    const Result r = run("graph " + quote(bad.string()) + " --output out");
+    EXPECT_EQ(r.status, 2);
+    ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+    EXPECT_THAT(r.err, testing::StartsWith("ompl-manip: "));
+    EXPECT_THAT(r.err, HasSubstr("sideways"));
+}
+
+TEST_F(CliTest, GraphWritesDotFilesMatchingTheGraphs)
+{
+    // The graphs, built here independently of the program.
+    ompl_manip::tools::ScenarioWorld world(ompl_manip::tools::loadScenario(tinyScenario));
+    const std::string name = world.scenario().name;
+
+    Result r = run("graph " + quote(tinyScenario) + " --output out");
+    ASSERT_EQ(r.status, 0) << r.err;
+    // Default: the guidances of the scenario's planners (waypoint for MRRT, none for RRTConnect).
+    EXPECT_TRUE(fs::exists(dir_ / "out" / (name + "_waypoint.dot")));
+    EXPECT_TRUE(fs::exists(dir_ / "out" / (name + "_none.dot")));
+    EXPECT_FALSE(fs::exists(dir_ / "out" / (name + "_states.dot")));
+
+    r = run("graph " + quote(tinyScenario) + " --guidance all --output all");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::regex node(R"(^\s*s\d+ \[label=)", std::regex::multiline);
+    const std::regex edge(R"(^\s*s\d+ -> s\d+ )", std::regex::multiline);
+    for (auto guidance : {ompl_manip::affordance::Guidance::None, ompl_manip::affordance::Guidance::States,
+                          ompl_manip::affordance::Guidance::Waypoints})
+    {
+        const std::string g = ompl_manip::affordance::guidanceName(guidance);
+        const fs::path dot = dir_ / "all" / (name + "_" + g + ".dot");
+        ASSERT_TRUE(fs::exists(dot)) << dot;
+        const std::string text = readFile(dot);
+        EXPECT_THAT(text, testing::StartsWith("digraph"));
+        const auto &graph = *world.problem(guidance).graph;
+        EXPECT_EQ(countMatches(text, node), static_cast<int>(graph.stateCount())) << g;
+        EXPECT_EQ(countMatches(text, edge), static_cast<int>(graph.transitionCount())) << g;
+        EXPECT_THAT(r.out, HasSubstr("graph " + g + ": " + std::to_string(graph.stateCount()) + " states, " +
+                                     std::to_string(graph.transitionCount()) + " transitions"));
+        if (haveCommand("dot"))
+        {
+            EXPECT_TRUE(fs::exists(dir_ / "all" / (name + "_" + g + ".png"))) << g;
+        }
+    }
+}
+
+TEST_F(CliTest, PlanRunsOnePlannerAndWritesThePathWhenSolved)
+{
+    const Result r = run("plan " + quote(tinyScenario) + " --planner RRTConnect_none --time 0.3 --output out");
+    ASSERT_TRUE(r.status == 0 || r.status == 1) << r.status << "\n" << r.err;
+    EXPECT_THAT(r.out, HasSubstr("RRTConnect_none"));
+    EXPECT_THAT(r.out, HasSubstr("status: "));
+    EXPECT_THAT(r.out, HasSubstr("time: "));
+    const fs::path path = dir_ / "out" / "tiny_ball_path.json";
+    EXPECT_EQ(fs::exists(path), r.status == 0);
+    if (r.status == 0)
+    {
+        boost::property_tree::ptree json;
+        std::istringstream in(readFile(path));
+        EXPECT_NO_THROW(boost::property_tree::read_json(in, json));
+    }
+
+    const Result unknown = run("plan " + quote(tinyScenario) + " --planner NoSuchPlanner");
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_THAT(unknown.err, HasSubstr("NoSuchPlanner"));
+    EXPECT_THAT(unknown.err, HasSubstr("MRRT_waypoint"));
+}
+
+TEST_F(CliTest, PlanWritesThePathOfEachPlannerKind)
+{
+    // The tiny scenario with an easy goal: the ball stays where it is and the arm turns its
+    // shoulder, a motion inside the "free" state that both planners find at once.
+    std::string yaml = readFile(tinyScenario);
+    yaml = std::regex_replace(yaml, std::regex(R"(\.\./\.\./demos/models/)"),
+                              std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/");
+    const std::size_t goal = yaml.find("\ngoal:");
+    ASSERT_NE(goal, std::string::npos);
+    std::string tail = yaml.substr(goal);
+    tail = std::regex_replace(tail, std::regex("ur5/shoulder_pan_joint: 0,"), "ur5/shoulder_pan_joint: 0.8,",
+                              std::regex_constants::format_first_only);
+    tail = std::regex_replace(tail, std::regex(R"(xyz: \[0\.3, 0\.3, 0\.792\])"), "xyz: [0.3, -0.3, 0.792]");
+    const fs::path scenario = dir_ / "arm_only.yaml";
+    std::ofstream(scenario) << yaml.substr(0, goal) << tail;
+
+    for (const std::string planner : {"MRRT_waypoint", "RRTConnect_none"})
+    {
+        const fs::path out = dir_ / ("out_" + planner);
+        const Result r = run("plan " + quote(scenario.string()) + " --planner " + planner + " --time 10 --output " +
+                             quote(out.string()));
+        ASSERT_EQ(r.status, 0) << planner << "\n" << r.out << r.err;
+        EXPECT_THAT(r.out, HasSubstr("status: Exact solution"));
+        const fs::path path = out / "tiny_ball_path.json";
+        EXPECT_THAT(r.out, HasSubstr(path.string()));
+        ASSERT_TRUE(fs::exists(path));
+        boost::property_tree::ptree json;
+        std::istringstream in(readFile(path));
+        ASSERT_NO_THROW(boost::property_tree::read_json(in, json)) << planner;
+        // Both kinds list the configurations (13 values: 6 joints, the ball's translation and quaternion).
+        const auto &states = json.get_child("states");
+        ASSERT_GE(states.size(), 2u);
+        EXPECT_EQ(states.front().second.get_child("q").size(), 13u);
+        if (planner == "MRRT_waypoint")
+        {
+            EXPECT_THAT(r.out, HasSubstr("manipulation path: "));
+            EXPECT_FALSE(json.get_child("segments").empty());
+        }
+        else
+            EXPECT_EQ(states.front().second.get<std::string>("graph_state"), "free");
+    }
+}
+
+TEST_F(CliTest, BenchmarkWritesLogDatabaseAndJson)
+{
+    const unsigned int runs = 2;
+    const Result r = run("benchmark " + quote(tinyScenario) + " --runs 2 --time 0.5 --output out");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<std::string> plannerNames{"MRRT_waypoint", "RRTConnect_none"};
+    const fs::path out = dir_ / "out";
+    const fs::path log = out / "tiny_ball.log", db = out / "tiny_ball.db";
+
+    // One progress line per run on stderr.
+    EXPECT_EQ(countMatches(r.err, std::regex(R"(\[run \d+/4\] )")), 4) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("[run 4/4] RRTConnect_none"));
+
+    // The log is accepted by OMPL's own tool.
+    ASSERT_TRUE(fs::exists(log));
+    EXPECT_THAT(readFile(log), HasSubstr("Experiment tiny_ball"));
+    if (!haveCommand("ompl_benchmark_statistics"))
+        std::cerr << "ompl_benchmark_statistics (Debian package ompl-demos) not installed: log and database not checked\n";
+    else
+    {
+        const fs::path check = dir_ / "check.db";
+        EXPECT_EQ(std::system(("ompl_benchmark_statistics " + quote(log.string()) + " -d " + quote(check.string()) +
+                               " > /dev/null 2>&1")
+                                  .c_str()),
+                  0);
+
+        // The program's database: runs × planners rows, the planners by name.
+        ASSERT_TRUE(fs::exists(db));
+        auto query = [&](const std::string &sql) {
+            const fs::path result = dir_ / "query.txt";
+            const std::string command =
+                haveCommand("sqlite3")
+                    ? "sqlite3 " + quote(db.string()) + " " + quote(sql) + " > " + quote(result.string())
+                    : "/usr/bin/python3 -c " +
+                          quote("import sqlite3,sys\nfor row in sqlite3.connect(sys.argv[1]).execute(sys.argv[2]):\n"
+                                "    print('|'.join(str(v) for v in row))") +
+                          " " + quote(db.string()) + " " + quote(sql) + " > " + quote(result.string());
+            EXPECT_EQ(std::system(command.c_str()), 0) << command;
+            return lines(readFile(result));
+        };
+        EXPECT_EQ(query("SELECT COUNT(*) FROM runs"), std::vector<std::string>{std::to_string(runs * plannerNames.size())});
+        EXPECT_EQ(query("SELECT name FROM experiments"), std::vector<std::string>{"tiny_ball"});
+        EXPECT_EQ(query("SELECT p.name, COUNT(*) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
+                        "GROUP BY p.name ORDER BY p.name"),
+                  (std::vector<std::string>{"geometric_MRRT_waypoint|2", "geometric_RRTConnect_none|2"}));
+        // MRRT's own counters and OMPL's node counts are columns of the runs table.
+        const std::vector<std::string> columns = query("SELECT name FROM pragma_table_info('runs')");
+        for (const char *column : {"graph_states", "mrrt_nodes", "mrrt_attempts", "time", "solved"})
+            EXPECT_NE(std::find(columns.begin(), columns.end(), column), columns.end()) << column;
+    }
+
+    // The last line of stdout is the JSON summary.
+    const std::vector<std::string> outLines = lines(r.out);
+    ASSERT_FALSE(outLines.empty());
+    boost::property_tree::ptree json;
+    {
+        std::istringstream in(outLines.back());
+        ASSERT_NO_THROW(boost::property_tree::read_json(in, json)) << outLines.back();
+    }
+    EXPECT_EQ(json.get<std::string>("scenario"), "tiny_ball");
+    std::vector<std::string> names;
+    for (const auto &entry : json.get_child("results"))
+    {
+        const auto &p = entry.second;
+        names.push_back(p.get<std::string>("planner"));
+        const double success = p.get<double>("success");
+        EXPECT_GE(success, 0.0);
+        EXPECT_LE(success, 1.0);
+        EXPECT_GT(p.get<double>("median_s"), 0.0);
+        EXPECT_GE(p.get<double>("mean_nodes"), 0.0);
+    }
+    EXPECT_EQ(names, plannerNames);
+    // The same JSON is in the output directory.
+    EXPECT_EQ(lines(readFile(out / "tiny_ball.json")).back(), outLines.back());
+
+    // The plot, if python3 with matplotlib is there.
+    if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0)
+    {
+        EXPECT_TRUE(fs::exists(out / "tiny_ball.png"));
+    }
+}

@@ -2,6 +2,8 @@
 #ifndef OMPL_MANIP_BENCHMARKS_BENCHMARK_TOOLS_
 #define OMPL_MANIP_BENCHMARKS_BENCHMARK_TOOLS_
 
+#include <ompl_manip/tools/BenchmarkRunner.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -14,42 +16,10 @@ namespace ompl_manip
 {
     namespace benchmarks
     {
-        /** \brief The p-quantile (0 ≤ p < 1) of a sample, by selection (0 for an empty sample). */
-        inline double percentile(std::vector<double> v, double p)
-        {
-            if (v.empty())
-                return 0.0;
-            const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(p * v.size()));
-            std::nth_element(v.begin(), v.begin() + k, v.end());
-            return v[k];
-        }
-
-        /** \brief The median: the middle value, or the mean of the two middle values of an even count
-            (0 for an empty sample). */
-        inline double median(std::vector<double> v)
-        {
-            if (v.empty())
-                return 0.0;
-            const std::size_t n = v.size();
-            std::nth_element(v.begin(), v.begin() + n / 2, v.end());
-            const double upper = v[n / 2];
-            if (n % 2)
-                return upper;
-            return 0.5 * (upper + *std::max_element(v.begin(), v.begin() + n / 2));
-        }
-
-        /** \brief A property of an ompl::tools::Benchmark run (a map from "name TYPE" to its text),
-            read as T; `fallback` if missing, empty or unreadable. */
-        template <typename T, typename Properties>
-        T runProperty(const Properties &run, const std::string &key, T fallback)
-        {
-            auto it = run.find(key);
-            if (it == run.end() || it->second.empty())
-                return fallback;
-            std::istringstream in(it->second);
-            T value;
-            return (in >> value) ? value : fallback;
-        }
+        // The statistics helpers live in the library's tools layer (ompl_manip/tools/BenchmarkRunner.h).
+        using tools::median;
+        using tools::percentile;
+        using tools::runProperty;
 
         /** \brief `--samples N --seed S` into the given defaults; prints the usage and returns false on
             anything else. */

@@ -265,5 +265,18 @@ namespace ompl_manip
             }
             return out.str();
         }
+        std::vector<bool> ConstraintSet::velocityDependency() const
+        {
+            std::vector<bool> mask(static_cast<std::size_t>(nv_), entries_.empty());
+            std::vector<bool> one;
+            for (const auto &e : entries_)
+            {
+                e.constraint->function()->velocityDependency(one);
+                for (std::size_t i = 0; i < mask.size() && i < one.size(); ++i)
+                    mask[i] = mask[i] || one[i];
+            }
+            return mask;
+        }
+
     }  // namespace constraints
 }  // namespace ompl_manip

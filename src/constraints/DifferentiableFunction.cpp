@@ -100,5 +100,10 @@ namespace ompl_manip
             space.addRealVector(name, Eigen::VectorXd::Constant(m, -1e300), Eigen::VectorXd::Constant(m, 1e300));
             return space;
         }
+        void DifferentiableFunction::velocityDependency(std::vector<bool> &mask) const
+        {
+            mask.assign(static_cast<std::size_t>(nv_), true);
+        }
+
     }  // namespace constraints
 }  // namespace ompl_manip

@@ -182,6 +182,26 @@ namespace ompl_manip
             checkFrame(*device_, frameB, false, "function '" + name + "'");
         }
 
+        void DeviceFunction::markFrameDependency(int frame, std::vector<bool> &mask) const
+        {
+            if (frame < 0)
+                return;
+            const int link = device_->frames()[static_cast<std::size_t>(frame)].link;
+            for (int j : device_->links()[static_cast<std::size_t>(link)].supportJoints)
+            {
+                const auto &joint = device_->joints()[static_cast<std::size_t>(j)];
+                for (int k = 0; k < joint.nv; ++k)
+                    mask[static_cast<std::size_t>(joint.iv + k)] = true;
+            }
+        }
+
+        void FramePairFunction::velocityDependency(std::vector<bool> &mask) const
+        {
+            mask.assign(static_cast<std::size_t>(inputDerivativeSize()), false);
+            markFrameDependency(frameA_, mask);
+            markFrameDependency(frameB_, mask);
+        }
+
         double FramePairFunction::analyticLipschitzConstant() const
         {
             return frameLipschitzBound(frameA_, frameB_);
@@ -381,6 +401,26 @@ namespace ompl_manip
                 return s;
             }
         }  // namespace
+
+        void LockedJoint::velocityDependency(std::vector<bool> &mask) const
+        {
+            mask.assign(static_cast<std::size_t>(inputDerivativeSize()), false);
+            const auto &j = device_->joints()[static_cast<std::size_t>(joint_)];
+            for (int k = 0; k < j.nv; ++k)
+                mask[static_cast<std::size_t>(j.iv + k)] = true;
+        }
+
+        void FunctionStack::velocityDependency(std::vector<bool> &mask) const
+        {
+            mask.assign(static_cast<std::size_t>(inputDerivativeSize()), false);
+            std::vector<bool> one;
+            for (const auto &f : functions_)
+            {
+                f->velocityDependency(one);
+                for (std::size_t i = 0; i < mask.size() && i < one.size(); ++i)
+                    mask[i] = mask[i] || one[i];
+            }
+        }
 
         FunctionStack::FunctionStack(const std::string &name, std::vector<DifferentiableFunctionConstPtr> functions)
           : DifferentiableFunction(name, functions.empty() || !functions[0] ? 0 : functions[0]->inputSize(),

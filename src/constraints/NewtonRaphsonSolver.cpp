@@ -294,12 +294,30 @@ namespace ompl_manip
                 rank_ = s0 > 1e-12 ? 1 : 0;
                 return rank_ ? s0 : 0.0;
             }
-            if (stacked_.rows() <= stacked_.cols())
+            // Rows that are exactly zero (satisfied inequalities, the in-polygon rows of a placement)
+            // only add zero singular values; the eigenvalues of a Gram matrix with zero rows carry
+            // noise of √ε σ_max that would pass for a tiny non-zero σ. Leave them out.
+            int nonZero = 0;
+            for (int r = 0; r < stacked_.rows(); ++r)
+                if (stacked_.row(r).squaredNorm() > 0.0)
+                    ++nonZero;
+            if (nonZero == 0)
+                return 0.0;
+            if (nonZero <= stacked_.cols())
             {
                 // σ_i² are the eigenvalues of the small m × m Gram matrix J Jᵀ (several times cheaper
                 // than an SVD of J). Squaring halves the relative precision, so singular values below
                 // √ε · σ_max count as zero here.
-                gram_.noalias() = stacked_ * stacked_.transpose();
+                if (nonZero == stacked_.rows())
+                    gram_.noalias() = stacked_ * stacked_.transpose();
+                else
+                {
+                    compact_.resize(nonZero, stacked_.cols());
+                    for (int r = 0, k = 0; r < stacked_.rows(); ++r)
+                        if (stacked_.row(r).squaredNorm() > 0.0)
+                            compact_.row(k++) = stacked_.row(r);
+                    gram_.noalias() = compact_ * compact_.transpose();
+                }
                 eigen_.compute(gram_, Eigen::EigenvaluesOnly);
                 const auto &lambda = eigen_.eigenvalues();  // increasing
                 const double s0 = std::sqrt(std::max(lambda[lambda.size() - 1], 0.0));

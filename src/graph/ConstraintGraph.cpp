@@ -1,5 +1,7 @@
 #include "ompl_manip/graph/ConstraintGraph.h"
 
+#include <Eigen/SVD>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -413,6 +415,33 @@ namespace ompl_manip
                 f.compute(q, ws_, rhs_, nullptr);
                 target_.constraints().setRightHandSide(targetCrossing_[i], rhs_);
             }
+        }
+
+        void TransitionProjector::holdLockedComponents(const Eigen::Ref<const Eigen::VectorXd> &from,
+                                                       Eigen::Ref<Eigen::VectorXd> to)
+        {
+            const constraints::ConstraintSet &set = path_->constraints();
+            const int rows = set.rows(), nv = set.nv();
+            if (rows == 0 || nv == 0)
+                return;
+            error_.resize(rows);
+            jacobian_.resize(rows, nv);
+            Eigen::Ref<Eigen::MatrixXd> J(jacobian_);
+            set.error(from, ws_, error_, &J);
+            // The preconditioner of NewtonRaphsonSolver: the default JacobiSVD<MatrixXd> is also instantiated inside
+            // libompl, and two builds of one template in one process must not differ (asserts).
+            const Eigen::JacobiSVD<Eigen::MatrixXd, Eigen::HouseholderQRPreconditioner> svd(jacobian_, Eigen::ComputeFullV);
+            const Eigen::VectorXd &sigma = svd.singularValues();
+            const double threshold = 1e-8 * std::max(1.0, sigma.size() ? sigma(0) : 0.0);
+            int rank = 0;
+            while (rank < sigma.size() && sigma(rank) > threshold)
+                ++rank;
+            if (rank == 0)
+                return;
+            const auto nullSpace = svd.matrixV().rightCols(nv - rank);
+            for (const auto &c : graph_->space()->components())
+                if (nullSpace.middleRows(c.iv, c.nv).norm() < 1e-6)
+                    to.segment(c.iq, c.nq) = from.segment(c.iq, c.nq);
         }
 
         constraints::SolverStatus TransitionProjector::projectTarget(Eigen::Ref<Eigen::VectorXd> q)

@@ -30,6 +30,7 @@ namespace ompl_manip
             if (const auto *gs = dynamic_cast<const graph::GraphStateSpace *>(si->getStateSpace().get()))
                 projector_ = gs->projectorType();
             Planner::declareParam<double>("range", this, &MRRT::setRange, &MRRT::getRange, "0.:0.1:100.");
+            Planner::declareParam<bool>("local_targets", this, &MRRT::setLocalTargets, &MRRT::getLocalTargets, "0,1");
             Planner::declareParam<bool>("crossed_foliation", this, &MRRT::setCrossedFoliation,
                                         &MRRT::getCrossedFoliation, "0,1");
             Planner::declareParam<unsigned int>("connection_attempts", this, &MRRT::setConnectionAttempts,
@@ -389,6 +390,14 @@ namespace ompl_manip
             Node *partner = nullptr;  // crossed-foliation: the node whose leaf the extension targets
             Eigen::VectorXd guess = qrand, qt(cs.nq()), goal(cs.nq());
             projection::PathProjection path;
+            const double range = range_ > 0.0 ? range_ : defaultRangeFraction * space_->getMaximumExtent();
+            if (localTargets_ && (T.destination != T.origin || T.isWaypoint()))
+            {
+                const auto qn = space_->configuration(near->state);
+                const double dr = cs.distance(qn, qrand);
+                if (dr > range)
+                    cs.interpolate(qn, qrand, range / dr, guess);
+            }
             for (std::size_t idx = 0; idx < steps.size(); ++idx)
             {
                 const int sub = steps[idx];
@@ -419,10 +428,20 @@ namespace ompl_manip
                     partner = l->node;
                 }
                 qt = guess;
+                tp.holdLockedComponents(qc, qt);
                 bool projected = tp.projectTarget(qt) == constraints::SolverStatus::Success;
                 if (projected && idx > 0 && cs.distance(qc, qt) < 1e-9)
                 {
-                    // The previous target already lies in this one: aim at the random configuration.
+                    // The previous target already lies in this one (a pre-placement way-point is in the
+                    // grasp state): the chain has reached its destination there, then aims further at
+                    // the random configuration.
+                    if (current->hidden && !g.state(S.destination).waypoint)
+                    {
+                        current->hidden = false;
+                        current->graphState = S.destination;
+                        current->state->as<graph::GraphStateSpace::StateType>()->graphState = S.destination;
+                        current->component->nn->add(current);
+                    }
                     qt = qrand;
                     projected = tp.projectTarget(qt) == constraints::SolverStatus::Success;
                 }
@@ -448,7 +467,6 @@ namespace ompl_manip
                 // The range limits exploration steps on a leaf (loop transitions); a transition to
                 // another state aims at its destination, and a chain must reach each way-point.
                 const bool loop = S.destination == S.origin && steps.size() == 1;
-                const double range = range_ > 0.0 ? range_ : defaultRangeFraction * space_->getMaximumExtent();
                 const bool truncated = loop && d > range;
                 if (truncated)
                     cs.interpolate(qc, qt, range / d, goal);

@@ -52,6 +52,10 @@ namespace ompl_manip
           : space_(std::move(space)), settings_(settings), solver_(space_, std::move(constraints), solverSettings)
           , v_(space_->nv())
         {
+            const std::vector<bool> mask = solver_.constraints().velocityDependency();
+            dependency_ = Eigen::VectorXd::Ones(space_->nv());
+            for (std::size_t i = 0; i < mask.size() && static_cast<int>(i) < dependency_.size(); ++i)
+                dependency_[static_cast<Eigen::Index>(i)] = mask[i] ? 1.0 : 0.0;
         }
 
         double PathProjector::lipschitzConstant()
@@ -63,8 +67,45 @@ namespace ompl_manip
         double PathProjector::tangentDistance(const Eigen::Ref<const Eigen::VectorXd> &q0,
                                               const Eigen::Ref<const Eigen::VectorXd> &q1)
         {
+            // ‖J(q1) − J(q0)‖ ≤ K ‖q1 ⊖ q0‖ holds with the norm over the coordinates J depends on.
             space_->difference(q0, q1, v_);
-            return v_.norm();
+            return v_.cwiseProduct(dependency_).norm();
+        }
+
+        double PathProjector::jacobianChangeBound(const Eigen::Ref<const Eigen::VectorXd> &q0,
+                                                  const Eigen::Ref<const Eigen::VectorXd> &q1)
+        {
+            if (blocks_.empty())
+            {
+                const auto &set = solver_.constraints();
+                bool known = settings_.lipschitz <= 0.0;
+                for (std::size_t i = 0; i < set.size() && known; ++i)
+                    known = set.constraint(i)->function()->lipschitzConstant() >= 0.0;
+                if (known && set.size() > 0)
+                {
+                    std::vector<bool> mask;
+                    for (std::size_t i = 0; i < set.size(); ++i)
+                    {
+                        const auto &f = *set.constraint(i)->function();
+                        f.velocityDependency(mask);
+                        Eigen::VectorXd m = Eigen::VectorXd::Zero(space_->nv());
+                        for (std::size_t k = 0; k < mask.size() && static_cast<int>(k) < m.size(); ++k)
+                            m[static_cast<Eigen::Index>(k)] = mask[k] ? 1.0 : 0.0;
+                        const double K = f.lipschitzConstant();
+                        blocks_.emplace_back(K * K, std::move(m));
+                    }
+                }
+                else
+                {
+                    const double K = lipschitzConstant();
+                    blocks_.emplace_back(K * K, dependency_);
+                }
+            }
+            space_->difference(q0, q1, v_);
+            double s = 0.0;
+            for (const auto &b : blocks_)
+                s += b.first * v_.cwiseProduct(b.second).squaredNorm();
+            return std::sqrt(s);
         }
 
         bool PathProjector::projectPoint(Eigen::Ref<Eigen::VectorXd> q)
@@ -141,22 +182,24 @@ namespace ompl_manip
                 if (interrupted())
                     return false;
                 const double d = tangentDistance(current, qe);
+                const double change = jacobianChangeBound(current, qe);
                 const double sigma = solver_.sigma(current);
-                if (K * d < sigma)
+                if (change < sigma)
                 {
                     result.points.push_back(qe);
                     return true;
                 }
                 if (depth > maxPoints)
                     return false;
-                double lambda = sigma / K;
+                // The step σ / K_eff along the direction to qe, K_eff = change / d (≤ K).
+                double lambda = d > 0.0 ? sigma * d / change : sigma / K;
                 for (;;)
                 {
                     if (lambda < settings_.lambdaMin)
                         return false;
                     const bool projected = interpolate(current, qe, std::min(1.0, lambda / d), q);
                     lambda *= 0.5;
-                    if (projected && K * tangentDistance(current, q) < sigma)
+                    if (projected && jacobianChangeBound(current, q) < sigma)
                         break;
                 }
                 result.points.push_back(q);
@@ -218,10 +261,10 @@ namespace ompl_manip
                         endKept = false;
                         break;
                     }
-                    const double dist = tangentDistance(Q[k], Q[k + 1]);
-                    if (sigma[k] + sigma[k + 1] <= K * dist)  // open balls: touching is not covering
+                    const double change = jacobianChangeBound(Q[k], Q[k + 1]);
+                    if (sigma[k] + sigma[k + 1] <= change)  // open balls: touching is not covering
                     {
-                        space_->interpolate(Q[k], Q[k + 1], std::min(1.0, sigma[k] / (K * dist)), q);
+                        space_->interpolate(Q[k], Q[k + 1], std::min(1.0, sigma[k] / change), q);
                         Q.insert(Q.begin() + k + 1, q);
                         sigma.insert(sigma.begin() + k + 1, solver_.sigma(q));
                         satisfied.insert(satisfied.begin() + k + 1, solver_.isSatisfied(q));
@@ -246,7 +289,7 @@ namespace ompl_manip
             // Keep the prefix of satisfied IPs whose continuity balls overlap.
             std::size_t valid = 1;
             while (valid < Q.size() && satisfied[valid] &&
-                   sigma[valid - 1] + sigma[valid] > K * tangentDistance(Q[valid - 1], Q[valid]))
+                   sigma[valid - 1] + sigma[valid] > jacobianChangeBound(Q[valid - 1], Q[valid]))
                 ++valid;
             const bool complete = endKept && valid == Q.size();
             Q.resize(valid);

@@ -114,6 +114,8 @@ namespace ompl_manip
             {
                 return output_;
             }
+            /** \brief The joints supporting any of the polygons' frames. */
+            void velocityDependency(std::vector<bool> &mask) const override;
 
         protected:
             /** \brief The largest Appendix-A bound over the pairs, times the log-Jacobian factor. */

@@ -172,6 +172,10 @@ namespace ompl_manip
             /** \brief Lipschitz constant of the stacked Jacobian: √(Σ Kᵢ²) (negative if one is unknown). */
             double lipschitzConstant() const;
 
+            /** \brief Per velocity coordinate (nv), whether some constraint depends on it
+                (DifferentiableFunction::velocityDependency); all true for an empty set. */
+            std::vector<bool> velocityDependency() const;
+
             /** \brief "name1, name2 | name3" (levels separated by |). */
             std::string describe() const;
 

@@ -108,6 +108,13 @@ namespace ompl_manip
             }
             void setLipschitzConstant(double K);
 
+            /** \brief Mark (set to true) in `mask` (size nv) the velocity coordinates the value and the
+                Jacobian may depend on. The default marks all of them; functions of a few joints mark
+                only those, which lets the continuous projectors measure Lemma 2.1's step over the
+                coordinates the constraint sees (a motion of the arm alone does not move the placement
+                of an object it does not hold). */
+            virtual void velocityDependency(std::vector<bool> &mask) const;
+
             /** \brief Convenience forms (allocate; not for hot paths). */
             Eigen::VectorXd value(const Eigen::Ref<const Eigen::VectorXd> &q) const;
             Eigen::MatrixXd jacobian(const Eigen::Ref<const Eigen::VectorXd> &q) const;

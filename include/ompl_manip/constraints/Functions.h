@@ -29,6 +29,8 @@ namespace ompl_manip
             }
 
         protected:
+            /** \brief Mark the velocity coordinates of the joints that move a frame (-1: the world, none). */
+            void markFrameDependency(int frame, std::vector<bool> &mask) const;
             /** \brief Appendix A bound for the joints that move frame b relative to frame a
                 (-1: world). */
             double frameLipschitzBound(int frameA, int frameB) const;
@@ -49,6 +51,8 @@ namespace ompl_manip
             {
                 return frameB_;
             }
+            /** \brief The joints supporting either frame. */
+            void velocityDependency(std::vector<bool> &mask) const override;
 
         protected:
             /** \brief Appendix A over the joints between the two frames. */
@@ -107,6 +111,7 @@ namespace ompl_manip
             {
                 return joint_;
             }
+            void velocityDependency(std::vector<bool> &mask) const override;
 
         protected:
             double analyticLipschitzConstant() const override
@@ -129,6 +134,8 @@ namespace ompl_manip
             {
                 return functions_;
             }
+            /** \brief The union of the stacked functions' dependencies. */
+            void velocityDependency(std::vector<bool> &mask) const override;
 
         protected:
             /** \brief √(Σ Kᵢ²), unknown if one is unknown. */

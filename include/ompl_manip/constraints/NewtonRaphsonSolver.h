@@ -147,7 +147,7 @@ namespace ompl_manip
             std::vector<double> norms_;
             std::vector<Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>> cod_;
             Eigen::VectorXd dq_, step_, r_, candidate_, lambda_;
-            Eigen::MatrixXd gram_;
+            Eigen::MatrixXd gram_, compact_;  // compact_: the non-zero rows of the stacked Jacobian
             Eigen::LLT<Eigen::MatrixXd> llt_;
             Eigen::MatrixXd N_, A_, stacked_;
             Eigen::VectorXd stackedError_;

@@ -187,6 +187,14 @@ namespace ompl_manip
             void setLeafFrom(const Eigen::Ref<const Eigen::VectorXd> &q);
             /** \brief Crossed-foliation: set the crossing leaf to T_cross.f(q). */
             void setCrossingLeafFrom(const Eigen::Ref<const Eigen::VectorXd> &q);
+            /** \brief Copy from `from` into `to` the coordinates of every configuration-space component that
+                cannot move on the leaf through `from`: those the null space of the reachability set's
+                Jacobian at `from` does not reach (an object held still by its placement and its
+                parametrization, say). The target of a motion from `from` must have the same values, so
+                starting its projection there keeps Newton-Raphson on the right side of a
+                parametrization that is ambiguous far away (a placement complement chooses the closest
+                pair of polygons, Sec. 4.1.2). Call after setLeafFrom(from). */
+            void holdLockedComponents(const Eigen::Ref<const Eigen::VectorXd> &from, Eigen::Ref<Eigen::VectorXd> to);
             /** \brief Project q onto the target (destination ∩ state ∩ leaf [∩ crossing leaf]). */
             constraints::SolverStatus projectTarget(Eigen::Ref<Eigen::VectorXd> q);
             /** \brief Continuous projection of the straight path q0 → q1 onto state ∩ leaf. */
@@ -213,7 +221,8 @@ namespace ompl_manip
             constraints::NewtonRaphsonSolver target_;
             projection::PathProjectorPtr path_;
             constraints::FunctionWorkspace ws_;
-            Eigen::VectorXd rhs_;
+            Eigen::VectorXd rhs_, error_;
+            Eigen::MatrixXd jacobian_;
         };
     }  // namespace graph
 }  // namespace ompl_manip

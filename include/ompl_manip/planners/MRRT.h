@@ -88,6 +88,20 @@ namespace ompl_manip
             {
                 return range_;
             }
+            /** \brief Local targets: a transition to another state (or the first step of a way-point
+                chain) projects, instead of the random configuration itself, the configuration `range`
+                from the near node towards it (the thesis projects the random configuration, Alg. 3.2).
+                The target then lies on the near node's side of the constraint manifold (its inverse-
+                kinematics branch, say), so its path is short and more often collision-free; the
+                random direction keeps the exploration. Off by default (measured per problem). */
+            void setLocalTargets(bool on)
+            {
+                localTargets_ = on;
+            }
+            bool getLocalTargets() const
+            {
+                return localTargets_;
+            }
             /** \brief Use crossed-foliation transitions (when off, they are never chosen). */
             void setCrossedFoliation(bool on)
             {
@@ -192,6 +206,7 @@ namespace ompl_manip
             const graph::GraphStateSpace *space_{nullptr};
             graph::GraphStateSpacePtr spacePtr_;
             double range_{0.0};
+            bool localTargets_{false};
             bool crossedFoliation_{true};
             unsigned int connectionAttempts_{1};
             projection::ProjectorType projector_{projection::ProjectorType::Progressive};

@@ -145,13 +145,27 @@ namespace ompl_manip
                                    PathProjection &result) = 0;
             /** \brief Project q in place through the solver (counted). */
             bool projectPoint(Eigen::Ref<Eigen::VectorXd> q);
-            /** \brief Euclidean norm of q1 ⊖ q0 (the ‖·‖₂ of Lemma 2.1). */
+            /** \brief Euclidean norm of q1 ⊖ q0 over the coordinates the constraints depend on (the ‖·‖₂ of
+                Lemma 2.1). */
             double tangentDistance(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &q1);
+            /** \brief The bound of ‖J(q1) − J(q0)‖ that Lemma 2.1 compares with σ: K ‖q1 ⊖ q0‖ in the
+                thesis; here √(Σᵢ Kᵢ² ‖q1 ⊖ q0‖ᵢ²) over the constraints i of the set, each with its own
+                Lipschitz constant and the norm over the coordinates it depends on (the stacked Jacobian's
+                Frobenius norm splits by rows). Never larger than K ‖q1 ⊖ q0‖; much smaller when a motion
+                leaves some constraints still (an arm moving while the object's placement stays put).
+                With a user-given Lipschitz constant, it is that constant times tangentDistance. */
+            double jacobianChangeBound(const Eigen::Ref<const Eigen::VectorXd> &q0,
+                                       const Eigen::Ref<const Eigen::VectorXd> &q1);
 
             std::shared_ptr<const model::ConfigurationSpace> space_;
             ProjectorSettings settings_;
             constraints::NewtonRaphsonSolver solver_;
             Eigen::VectorXd v_;  // tangent scratch
+            /** 1 for the velocity coordinates the constraints depend on, 0 elsewhere: the step of
+                Lemma 2.1 is measured over those only (ConstraintSet::velocityDependency). */
+            Eigen::VectorXd dependency_;
+            /** Per constraint: K² and the 0/1 dependency mask (filled on first use). */
+            std::vector<std::pair<double, Eigen::VectorXd>> blocks_;
             std::size_t projections_{0};
             std::function<bool()> interrupt_;
         };

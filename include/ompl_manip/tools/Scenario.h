@@ -2,21 +2,23 @@
  *
  *   name: ur5_ball_in_box                  # experiment name (letters, digits, _ -)
  *   models:                                # in order; paths relative to the scenario file
- *     - name: ur5
+ *     - name: ur5                          # letters, digits, _ - (device names become "ur5/...")
  *       urdf: ../../demos/models/ur5.urdf
  *       documentation: ../../demos/models/ur5.srdf    # optional
  *       root_joint: fixed                  # fixed (default) | planar | floating
  *       pose: {xyz: [-0.25, 0, 0.75], rpy: [0, 0, 3.14159]}   # root joint frame in the world
- *       bounds: {lower: [-1, -1, 0], upper: [1, 1, 2]}        # planar / floating: translation bounds
+ *       bounds: {lower: [-1, -1, 0], upper: [1, 1, 2]}        # planar (x y) / floating (x y z):
+ *                                                             # translation bounds in the root
+ *                                                             # joint frame (default ±2)
  *   disable_collisions:                    # optional, pairs of device link names
  *     - [ur5/left_finger_link, ball/base_link]
  *   rules:                                 # optional (affordance::Rule): first match decides
  *     - {gripper: "ur5/.*", handle: "ball/.*", allow: true}
  *   graph:                                 # optional
  *     crossed_foliation: true
- *     placement_margin: 0.002
- *     collision_step: 0.02                 # configuration-space distance between collision checks
- *     max_points_per_unit_length: 20       # N_max of the path projectors
+ *     placement_margin: 0.002              # >= 0
+ *     collision_step: 0.02                 # configuration-space distance between collision checks (> 0)
+ *     max_points_per_unit_length: 20       # N_max of the path projectors (> 0)
  *   start:
  *     joints: {ur5/shoulder_pan_joint: 0.0, ...}   # by device joint name; others neutral
  *     objects:                             # an object's root pose, or the pose a grasp gives it
@@ -26,18 +28,28 @@
  *     objects:
  *       ball: {grasp: "ur5/gripper > ball/handle"}     # the pose that puts the handle in the gripper
  *   planners:                              # benchmarked in this order
- *     - name: MRRT_waypoint                # unique; appears in the .log and the plots
- *       type: MRRT                         # MRRT | RRTConnect | RRT | KPIECE1 | PRM | BiTRRT | ContinuousRRT? see plannerTypes()
+ *     - name: MRRT_waypoint                # unique (letters, digits, _ - . +); in the .log and the plots
+ *       type: MRRT                         # one of plannerTypes()
  *       graph: waypoint                    # none | states | waypoint (affordance::Guidance)
  *       parameters: {range: 0}             # OMPL planner parameters (ParamSet), as strings
- *   time_limit: 10                         # seconds per run
- *   runs: 20
- *   seed: 1
- *   output: results/ur5_ball_in_box        # relative to the current directory
+ *   time_limit: 10                         # seconds per run (> 0)
+ *   runs: 20                               # >= 1
+ *   seed: 1                                # >= 1 (ompl::RNG refuses 0)
+ *   output: results/ur5_ball_in_box        # relative to the current directory (empty: the runner's default)
  *
- * loadScenario() checks the syntax (types, required keys, unknown keys, values in range) and
- * throws ScenarioError naming the file, the key path ("planners[1].graph") and the value.
- * buildScenario() then loads the world and checks it against the documentation: unknown file,
+ * Object poses (start.objects, goal.objects) are world poses of the object's root link. They become
+ * the root joint's coordinates relative to its frame (models[i].pose): for a floating root the
+ * translation (within `bounds`) and the quaternion (w >= 0), for a planar one x, y and the angle —
+ * the pose must then lie in the joint frame's z = 0 plane, turned about its z axis only. A grasp
+ * "g > h" gives the object the root pose at which the handle frame h coincides with the gripper
+ * frame g at the configuration of the other joints (robot joints, and objects that have a pose);
+ * the handle must belong to the object. Objects not listed keep the neutral root coordinates.
+ *
+ * loadScenario() checks the syntax (types, required keys, unknown or duplicate keys, values in
+ * range, files that must exist, planner types and parameters) and throws ScenarioError whose
+ * message reads `<file>: <key path>: <what is wrong> "<value>"` followed by the YAML line, e.g.
+ * `/x/s.yaml: planners[1].graph: unknown graph "foo": expected none, states or waypoint (line 14)`.
+ * ScenarioWorld then loads the world and checks it against the documentation: unknown file,
  * gripper, handle, joint or model; a start in no graph state; a goal object off every contact
  * surface; start or goal in collision.
  */
@@ -73,6 +85,7 @@ namespace ompl_manip
             std::string documentation;  ///< absolute path, empty if none
             model::JointType rootJoint{model::JointType::Fixed};
             model::Transform pose;
+            /** \brief Translation bounds of a planar (x, y; z unused) or floating root, in its joint frame. */
             Eigen::Vector3d lower{-2.0, -2.0, -2.0}, upper{2.0, 2.0, 2.0};
         };
 
@@ -87,6 +100,7 @@ namespace ompl_manip
         {
             std::map<std::string, double> joints;
             std::map<std::string, ObjectPlacement> objects;
+            std::string key;  ///< its key path in the file ("start", "goal", "goal[1]"), for messages
         };
 
         struct PlannerSpec
@@ -95,11 +109,12 @@ namespace ompl_manip
             std::string type;
             affordance::Guidance graph{affordance::Guidance::Waypoints};
             std::map<std::string, std::string> parameters;
+            std::string key;  ///< its key path in the file ("planners[1]"), for messages
         };
 
         struct Scenario
         {
-            std::string file;       ///< the scenario file (absolute)
+            std::string file;       ///< the scenario file (absolute), or loadScenarioString's source name
             std::string name;
             std::vector<ModelSpec> models;
             std::vector<std::pair<std::string, std::string>> disabledCollisions;
@@ -115,11 +130,16 @@ namespace ompl_manip
             unsigned int runs{10};
             unsigned int seed{1};
             std::string output;  ///< as written (relative to the working directory)
+            /** \brief The YAML line (1-based) of each key path read ("planners[1].graph"), for messages. */
+            std::map<std::string, int> lines;
         };
 
-        /** \brief Parse and check a scenario file (syntax and values; no model is loaded). */
+        /** \brief Parse and check a scenario file (syntax and values; no model is loaded). The planner
+            parameters are tried on a planner of each type built on a stand-in space (so building it
+            draws seeds from ompl::RNG's seed generator: seed OMPL before loading, if at all). */
         Scenario loadScenario(const std::string &file);
-        /** \brief Same from a string; relative paths are resolved against `directory`. */
+        /** \brief Same from a string; relative paths are resolved against `directory`; `sourceName` stands
+            for the file in messages and in Scenario::file. */
         Scenario loadScenarioString(const std::string &yaml, const std::string &sourceName, const std::string &directory);
 
         /** \brief A scenario's world, loaded and checked: one device and collision scene shared by the
@@ -127,9 +147,11 @@ namespace ompl_manip
         class ScenarioWorld
         {
         public:
-            /** \brief Loads URDFs and documentation, builds the collision scene, the factory, the start
-                and goal configurations; throws ScenarioError (naming the file, key and value) on any
-                inconsistency, including a start or goal that satisfies no state of the graph. */
+            /** \brief Loads URDFs and documentation, builds the collision scene (with the scenario's and
+                the documentation's disabled pairs), the factory, the start and goal configurations, and
+                the graph of the first planner's guidance; throws ScenarioError (naming the file, key and
+                value) on any inconsistency, including a start or goal that satisfies no state of that
+                graph (with the objects off every contact surface) or is in collision (with the pair). */
             explicit ScenarioWorld(Scenario scenario);
 
             const Scenario &scenario() const
@@ -156,10 +178,18 @@ namespace ompl_manip
             {
                 return goals_;
             }
+            /** \brief The graph of one guidance, built on first use and cached; throws ScenarioError if the
+                factory rejects the world. */
+            const graph::ConstraintGraphPtr &graph(affordance::Guidance guidance);
             /** \brief The problem with the graph of one guidance (graphs are built once per guidance). */
             ManipulationProblem problem(affordance::Guidance guidance);
 
         private:
+            Eigen::VectorXd configurationOf(const ConfigurationSpec &spec) const;
+            void setRootPose(Eigen::VectorXd &q, const ModelSpec &model, const model::Transform &pose,
+                             const std::string &key) const;
+            void checkConfiguration(const Eigen::VectorXd &q, const ConfigurationSpec &spec, bool isGoal);
+
             Scenario scenario_;
             model::DevicePtr device_;
             collision::CollisionScenePtr collision_;
@@ -169,10 +199,15 @@ namespace ompl_manip
             std::map<affordance::Guidance, graph::ConstraintGraphPtr> graphs_;
         };
 
-        /** \brief Planner types a scenario may name. */
+        /** \brief Planner types a scenario may name: MRRT, RRTConnect, RRT, BiTRRT, KPIECE1, PRM,
+            LazyPRM, EST (OMPL's geometric planners on the GraphStateSpace) and ContinuousRRT (a
+            GraphStateSpace is a FoliatedStateSpace without constraints of its own: there it is a
+            bidirectional RRT whose motions the graph's transitions must admit, like the others). */
         std::vector<std::string> plannerTypes();
         /** \brief A planner of a type on `si`, its name and parameters set; throws ScenarioError on an
-            unknown type or parameter (naming the planner, the parameter and the value). */
+            unknown type or parameter, or a value the parameter rejects (naming the file, the planner,
+            the parameter and the value). Values are checked against the parameter's type first
+            (numbers must parse whole; booleans are true/false/yes/no/on/off/1/0). */
         ompl::base::PlannerPtr makePlanner(const PlannerSpec &spec, const ompl::base::SpaceInformationPtr &si,
                                            const std::string &scenarioFile = "");
     }  // namespace tools

@@ -1,0 +1,673 @@
+/* ompl-manip — the command-line program of ompl_manip: plan, benchmark and draw the constraint
+ * graphs of a scenario file (tools/Scenario.h).
+ *
+ *   ompl-manip plan SCENARIO [--planner NAME] [--time T] [--seed S] [--output DIR]
+ *   ompl-manip benchmark SCENARIO [--runs N] [--time T] [--seed S] [--output DIR] [--no-plots]
+ *   ompl-manip graph SCENARIO [--guidance none|states|waypoint|all] [--output DIR]
+ *   ompl-manip --help | help [VERB] | VERB --help
+ *
+ * Exit status: 0 success (plan: solved), 1 plan: no exact solution, 2 bad input or error (one
+ * line "ompl-manip: <message>" on stderr).
+ */
+#include <ompl_manip/affordance/Documentation.h>
+#include <ompl_manip/affordance/GraphFactory.h>
+#include <ompl_manip/graph/ConstraintGraph.h>
+#include <ompl_manip/graph/GraphStateSpace.h>
+#include <ompl_manip/planners/MRRT.h>
+#include <ompl_manip/tools/BenchmarkRunner.h>
+#include <ompl_manip/tools/Scenario.h>
+
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+using namespace ompl_manip;
+namespace fs = std::filesystem;
+
+namespace
+{
+    const char *const program = "ompl-manip";
+
+    /** Bad command line: reported with a hint to --help, exit 2. */
+    class UsageError : public std::runtime_error
+    {
+    public:
+        UsageError(const std::string &message, std::string verb)
+          : std::runtime_error(message), verb(std::move(verb))
+        {
+        }
+        std::string verb;  // empty: the program
+    };
+
+    struct OptionHelp
+    {
+        const char *name;
+        const char *argument;  // empty: a flag
+        const char *help;
+    };
+
+    struct VerbHelp
+    {
+        const char *name;
+        const char *synopsis;
+        const char *summary;
+        std::vector<OptionHelp> options;
+        const char *details;
+    };
+
+    const OptionHelp verboseOption{"--verbose", "", "show OMPL's informational messages"};
+    const OptionHelp helpOption{"--help", "", "this help (also -h)"};
+
+    const std::vector<VerbHelp> &verbs()
+    {
+        static const std::vector<VerbHelp> v{
+            {"plan", "plan SCENARIO [--planner NAME] [--time T] [--seed S] [--output DIR]",
+             "one run of one planner of the scenario",
+             {{"--planner", "NAME", "the scenario planner to run (default: the first one listed)"},
+              {"--time", "T", "time limit in seconds (default: the scenario's time_limit)"},
+              {"--seed", "S", "ompl::RNG seed, a positive integer (default: the scenario's seed)"},
+              {"--output", "DIR", "output directory, created if missing (default: the scenario's output)"},
+              verboseOption,
+              helpOption},
+             "Prints the planner status and the solve time; for MRRT also the manipulation path, one\n"
+             "segment per line (transition, interpolation points, length). Writes\n"
+             "DIR/<name>_path.json: for MRRT ManipulationPath::writeJson (segments and the densified\n"
+             "states with their transitions), for other planners the configurations of the geometric\n"
+             "path with their graph states. Exit status 0 if an exact solution was found, 1 if not."},
+            {"benchmark", "benchmark SCENARIO [--runs N] [--time T] [--seed S] [--output DIR] [--no-plots]",
+             "every planner of the scenario, repeatedly, with ompl::tools::Benchmark",
+             {{"--runs", "N", "runs per planner (default: the scenario's runs)"},
+              {"--time", "T", "time limit of one run in seconds (default: the scenario's time_limit)"},
+              {"--seed", "S", "ompl::RNG seed, a positive integer (default: the scenario's seed)"},
+              {"--output", "DIR", "output directory, created if missing (default: the scenario's output)"},
+              {"--no-plots", "", "do not draw DIR/<name>.png"},
+              verboseOption,
+              helpOption},
+             "Planners are grouped by graph guidance (one SimpleSetup and Benchmark each) and merged\n"
+             "into one experiment named after the scenario. Writes DIR/<name>.log (OMPL's benchmark\n"
+             "log), DIR/<name>.db (ompl_benchmark_statistics, Planner Arena's database; skipped if\n"
+             "the tool is missing), DIR/<name>.png (solve time, success rate and node counts per\n"
+             "planner; needs python3 with matplotlib) and DIR/<name>.json. One progress line per run\n"
+             "on stderr. stdout: a table (success = fraction of runs with an exact solution; median\n"
+             "and mean over all runs, an unsolved run counting with the time it was given; nodes =\n"
+             "mean graph_states) and, as its last line, one JSON object:\n"
+             "  {\"scenario\": NAME, \"results\": [{\"planner\": P, \"success\": 0..1, \"median_s\": S,\n"
+             "   \"mean_nodes\": N, ...}, ...], ...}"},
+            {"graph", "graph SCENARIO [--guidance none|states|waypoint|all] [--output DIR]",
+             "write the constraint graphs of the scenario as Graphviz files",
+             {{"--guidance", "G", "none, states, waypoint or all (default: the guidances of the scenario's planners)"},
+              {"--output", "DIR", "output directory, created if missing (default: the scenario's output)"},
+              verboseOption,
+              helpOption},
+             "Writes DIR/<name>_<guidance>.dot (ConstraintGraph::writeDot: states as nodes, way-point\n"
+             "states dashed; transitions as edges) and DIR/<name>_<guidance>.png through Graphviz\n"
+             "'dot -Tpng' (skipped, with a message, if dot is missing); prints the state and\n"
+             "transition counts of each graph."},
+        };
+        return v;
+    }
+
+    const VerbHelp *findVerb(const std::string &name)
+    {
+        for (const VerbHelp &v : verbs())
+            if (name == v.name)
+                return &v;
+        return nullptr;
+    }
+
+    void printOptions(std::ostream &out, const std::vector<OptionHelp> &options)
+    {
+        for (const OptionHelp &o : options)
+        {
+            std::string left = std::string(o.name) + (*o.argument ? std::string(" ") + o.argument : std::string());
+            out << "    " << std::left << std::setw(16) << left << " " << o.help << "\n";
+        }
+    }
+
+    const char *const scenarioFormat =
+        "Scenario file (YAML; full reference in include/ompl_manip/tools/Scenario.h and README.md):\n"
+        "  name: ur5_ball                         # experiment name (letters, digits, _ -)\n"
+        "  models:                                # paths relative to the scenario file\n"
+        "    - {name: ur5, urdf: ../models/ur5.urdf, documentation: ../models/ur5.srdf,\n"
+        "       root_joint: fixed, pose: {xyz: [-0.25, 0, 0.75], rpy: [0, 0, 3.14159]}}\n"
+        "    - {name: ball, urdf: ..., documentation: ..., root_joint: floating,\n"
+        "       bounds: {lower: [...], upper: [...]}}\n"
+        "  rules: [{gripper: \"ur5/.*\", handle: \"ball/.*\", allow: true}]   # optional\n"
+        "  start: {joints: {ur5/elbow_joint: 1.7, ...}, objects: {ball: {xyz: [...], rpy: [...]}}}\n"
+        "  goal:  {joints: {...}, objects: {ball: {xyz: [...]}}}   # or a list; or {grasp: \"g > h\"}\n"
+        "  planners:\n"
+        "    - {name: MRRT_waypoint, type: MRRT, graph: waypoint, parameters: {range: 0}}\n"
+        "    - {name: RRTConnect_none, type: RRTConnect, graph: none}\n"
+        "  time_limit: 10                         # seconds per run\n"
+        "  runs: 20\n"
+        "  seed: 1\n"
+        "  output: results/ur5_ball               # relative to the current directory\n";
+
+    void printProgramHelp(std::ostream &out)
+    {
+        out << "usage: " << program << " VERB SCENARIO [OPTIONS]\n"
+            << "       " << program << " --help | help [VERB] | VERB --help\n\n"
+            << "Plans and benchmarks manipulation problems described by a scenario file (ompl_manip,\n"
+            << "an OMPL extension). Verbs:\n\n";
+        for (const VerbHelp &v : verbs())
+        {
+            out << "  " << program << " " << v.synopsis << "\n      " << v.summary << "\n";
+            printOptions(out, v.options);
+            out << "\n";
+        }
+        out << "Output files (DIR = --output, else the scenario's `output`, relative to the current\n"
+               "directory, or the current directory if it is empty; <name> = the scenario's name):\n"
+               "  plan       DIR/<name>_path.json\n"
+               "  benchmark  DIR/<name>.log, DIR/<name>.db, DIR/<name>.png, DIR/<name>.json\n"
+               "  graph      DIR/<name>_<guidance>.dot, DIR/<name>_<guidance>.png\n\n"
+            << scenarioFormat
+            << "\nGraph guidance (Table 3.1 of the thesis): none = bare grasp/release transitions;\n"
+               "states = way-point states (pregrasp, intersec, preplace) as plain states; waypoint =\n"
+               "way-point transitions that run the whole chain in one extension.\n\n"
+               "Exit status: 0 success (plan: solved), 1 plan found no exact solution, 2 bad input or\n"
+               "error (\"" << program << ": <message>\" on stderr). `" << program
+            << " VERB --help` describes one verb.\n";
+    }
+
+    void printVerbHelp(std::ostream &out, const VerbHelp &v)
+    {
+        out << "usage: " << program << " " << v.synopsis << "\n\n" << v.summary << ".\n\nOptions:\n";
+        printOptions(out, v.options);
+        out << "\n" << v.details << "\n\n" << scenarioFormat;
+    }
+
+    // ------------------------------------------------------------------ command line
+
+    struct Arguments
+    {
+        std::string verb;
+        std::string scenario;
+        std::optional<std::string> planner;
+        std::optional<double> time;
+        std::optional<unsigned long> seed;
+        std::optional<std::string> output;
+        std::optional<unsigned int> runs;
+        std::optional<std::string> guidance;
+        bool plots{true};
+        bool verbose{false};
+        bool help{false};
+    };
+
+    double parsePositiveDouble(const std::string &option, const std::string &text, const std::string &verb)
+    {
+        errno = 0;
+        char *end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(v) || !(v > 0.0))
+            throw UsageError(option + " expects a positive number of seconds, not '" + text + "'", verb);
+        return v;
+    }
+
+    unsigned long parsePositiveInteger(const std::string &option, const std::string &text, const std::string &verb,
+                                       unsigned long max)
+    {
+        errno = 0;
+        char *end = nullptr;
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        const unsigned long v = digits ? std::strtoul(text.c_str(), &end, 10) : 0;
+        if (!digits || errno != 0 || v == 0 || v > max)
+            throw UsageError(option + " expects a positive integer (at most " + std::to_string(max) + "), not '" +
+                                 text + "'",
+                             verb);
+        return v;
+    }
+
+    Arguments parseArguments(int argc, char **argv)
+    {
+        Arguments a;
+        if (argc < 2)
+            throw UsageError("no verb given", "");
+        const std::string first = argv[1];
+        if (first == "--help" || first == "-h" || first == "help")
+        {
+            a.help = true;
+            if (first == "help" && argc > 2)
+            {
+                a.verb = argv[2];
+                if (!findVerb(a.verb))
+                    throw UsageError("unknown verb '" + a.verb + "' (verbs: plan, benchmark, graph)", "");
+            }
+            return a;
+        }
+        if (!first.empty() && first[0] == '-')
+            throw UsageError("unknown option '" + first + "' (a verb comes first: plan, benchmark or graph)", "");
+        a.verb = first;
+        const VerbHelp *verb = findVerb(a.verb);
+        if (!verb)
+            throw UsageError("unknown verb '" + a.verb + "' (verbs: plan, benchmark, graph)", "");
+
+        std::vector<std::string> positional;
+        for (int i = 2; i < argc; ++i)
+        {
+            std::string arg = argv[i];
+            if (arg == "--help" || arg == "-h")
+            {
+                a.help = true;
+                return a;
+            }
+            if (arg.size() < 2 || arg.compare(0, 2, "--") != 0 || arg == "--")
+            {
+                if (!arg.empty() && arg[0] == '-' && arg != "-")
+                    throw UsageError("unknown option '" + arg + "' for '" + a.verb + "'", a.verb);
+                positional.push_back(arg);
+                continue;
+            }
+            std::string name = arg, value;
+            bool inlineValue = false;
+            const std::size_t eq = arg.find('=');
+            if (eq != std::string::npos)
+            {
+                name = arg.substr(0, eq);
+                value = arg.substr(eq + 1);
+                inlineValue = true;
+            }
+            const OptionHelp *option = nullptr;
+            for (const OptionHelp &o : verb->options)
+                if (name == o.name)
+                    option = &o;
+            if (!option)
+                throw UsageError("unknown option '" + name + "' for '" + a.verb + "'", a.verb);
+            const bool takesValue = *option->argument != '\0';
+            if (!takesValue)
+            {
+                if (inlineValue)
+                    throw UsageError("option '" + name + "' takes no value", a.verb);
+            }
+            else if (!inlineValue)
+            {
+                if (i + 1 >= argc)
+                    throw UsageError("option '" + name + "' expects a value (" + option->argument + ")", a.verb);
+                value = argv[++i];
+            }
+            if (name == "--planner")
+                a.planner = value;
+            else if (name == "--time")
+                a.time = parsePositiveDouble(name, value, a.verb);
+            else if (name == "--seed")
+                a.seed = parsePositiveInteger(name, value, a.verb, std::numeric_limits<std::uint32_t>::max());
+            else if (name == "--output")
+            {
+                if (value.empty())
+                    throw UsageError("option '--output' expects a directory", a.verb);
+                a.output = value;
+            }
+            else if (name == "--runs")
+                a.runs = static_cast<unsigned int>(
+                    parsePositiveInteger(name, value, a.verb, std::numeric_limits<unsigned int>::max()));
+            else if (name == "--guidance")
+                a.guidance = value;
+            else if (name == "--no-plots")
+                a.plots = false;
+            else if (name == "--verbose")
+                a.verbose = true;
+        }
+        if (positional.empty())
+            throw UsageError("'" + a.verb + "' needs a SCENARIO file", a.verb);
+        if (positional.size() > 1)
+            throw UsageError("'" + a.verb + "' takes one SCENARIO file, got '" + positional[0] + "' and '" +
+                                 positional[1] + "'",
+                             a.verb);
+        a.scenario = positional[0];
+        return a;
+    }
+
+    // ------------------------------------------------------------------ verbs
+
+    std::string outputDirectory(const Arguments &a, const tools::Scenario &scenario)
+    {
+        std::string dir = a.output ? *a.output : scenario.output;
+        if (dir.empty())
+            dir = ".";
+        fs::create_directories(dir);
+        return dir;
+    }
+
+    std::string joinPath(const std::string &dir, const std::string &file)
+    {
+        return (fs::path(dir) / file).string();
+    }
+
+    std::string number(double v, int precision = 10)
+    {
+        if (!std::isfinite(v))
+            return "null";
+        std::ostringstream out;
+        out << std::setprecision(precision) << v;
+        return out.str();
+    }
+
+    /** Configurations of a geometric path on a GraphStateSpace (or any ConfigurationStateSpace). */
+    void writeGeometricPathJson(std::ostream &out, const ompl::geometric::PathGeometric &path,
+                                const tools::PlannerSpec &spec, bool exact)
+    {
+        const auto *cs = dynamic_cast<const spaces::ConfigurationStateSpace *>(
+            path.getSpaceInformation()->getStateSpace().get());
+        const auto *gs = dynamic_cast<const graph::GraphStateSpace *>(cs);
+        if (!cs)
+            throw std::runtime_error("the solution path of '" + spec.name + "' is not on a configuration space");
+        out << "{\"planner\": " << tools::jsonString(spec.name) << ", \"type\": " << tools::jsonString(spec.type)
+            << ", \"exact\": " << (exact ? "true" : "false") << ", \"states\": [";
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const ompl::base::State *s = path.getState(i);
+            const auto q = cs->configuration(s);
+            out << (i ? ",\n  " : "\n  ") << "{\"q\": [";
+            for (Eigen::Index k = 0; k < q.size(); ++k)
+                out << (k ? ", " : "") << number(q[k], 15);
+            out << "]";
+            if (gs)
+            {
+                const int g = gs->graphStateOf(s);
+                out << ", \"graph_state\": " << (g >= 0 ? tools::jsonString(gs->graph().state(g).name) : "null");
+            }
+            out << "}";
+        }
+        out << "\n]}\n";
+    }
+
+    int runPlan(const Arguments &a, tools::ScenarioWorld &world)
+    {
+        const tools::Scenario &scenario = world.scenario();
+        if (scenario.planners.empty())
+            throw tools::ScenarioError(scenario.file + ": the scenario has no planner");
+        const tools::PlannerSpec *spec = &scenario.planners.front();
+        if (a.planner)
+        {
+            spec = nullptr;
+            std::string names;
+            for (const tools::PlannerSpec &p : scenario.planners)
+            {
+                names += (names.empty() ? "" : ", ") + p.name;
+                if (p.name == *a.planner)
+                    spec = &p;
+            }
+            if (!spec)
+                throw UsageError("--planner '" + *a.planner + "': " + scenario.file + " has no such planner (it has " +
+                                     names + ")",
+                                 a.verb);
+        }
+        const double timeLimit = a.time.value_or(scenario.timeLimit);
+        const std::string dir = outputDirectory(a, scenario);
+
+        const tools::ManipulationProblem problem = world.problem(spec->graph);
+        ompl::geometric::SimpleSetupPtr ss = tools::makeGraphSetup(problem);
+        ompl::base::PlannerPtr planner = tools::makePlanner(*spec, ss->getSpaceInformation(), scenario.file);
+        ss->setPlanner(planner);
+        ss->setup();
+
+        std::cout << "scenario " << scenario.name << ": planner " << spec->name << " (" << spec->type << ", graph "
+                  << affordance::guidanceName(spec->graph) << "), time limit " << timeLimit << " s, seed "
+                  << ompl::RNG::getSeed() << std::endl;
+        const ompl::base::PlannerStatus status = ss->solve(timeLimit);
+        const bool exact = status == ompl::base::PlannerStatus::EXACT_SOLUTION && ss->haveExactSolutionPath();
+        std::cout << "status: " << status.asString() << "\ntime: " << std::fixed << std::setprecision(3)
+                  << ss->getLastPlanComputationTime() << " s" << std::defaultfloat << std::endl;
+
+        const std::string file = joinPath(dir, scenario.name + "_path.json");
+        auto mrrt = std::dynamic_pointer_cast<planners::MRRT>(planner);
+        if (mrrt)
+        {
+            std::cout << "roadmap: " << mrrt->nodeCount() << " nodes in " << mrrt->componentCount()
+                      << " connected component(s)\n";
+            mrrt->printTransitionStatistics(std::cout);
+        }
+        if (mrrt && mrrt->manipulationPath() && exact)
+        {
+            const planners::ManipulationPath &path = *mrrt->manipulationPath();
+            std::cout << "manipulation path: " << path.segments().size() << " segment(s), length " << path.length()
+                      << "\n";
+            path.printSummary(std::cout);
+            std::ofstream out(file);
+            path.writeJson(out, problem.collisionStep);
+            if (!out)
+                throw std::runtime_error("cannot write '" + file + "'");
+            std::cout << "path written to " << file << " (densified every " << problem.collisionStep << ")"
+                      << std::endl;
+        }
+        else if (exact)
+        {
+            const ompl::geometric::PathGeometric &path = ss->getSolutionPath();
+            std::cout << "path: " << path.getStateCount() << " states, length " << path.length() << "\n";
+            std::ofstream out(file);
+            writeGeometricPathJson(out, path, *spec, exact);
+            if (!out)
+                throw std::runtime_error("cannot write '" + file + "'");
+            std::cout << "path written to " << file << std::endl;
+        }
+        else
+            std::cout << "no exact solution: no path written" << std::endl;
+        return exact ? 0 : 1;
+    }
+
+    int runBenchmark(const Arguments &a, tools::ScenarioWorld &world)
+    {
+        tools::BenchmarkOptions options;
+        options.runs = a.runs;
+        options.timeLimit = a.time;
+        options.outputDirectory = outputDirectory(a, world.scenario());
+        options.progress = &std::cerr;
+        options.plots = a.plots;
+        tools::BenchmarkRunner runner(world, options);
+        const tools::BenchmarkResult result = runner.run();
+
+        std::size_t width = 8;
+        for (const auto &p : result.planners)
+            width = std::max(width, p.planner.size() + 2);
+        std::cout << std::left << std::setw(int(width)) << "planner" << std::right << std::setw(6) << "runs"
+                  << std::setw(9) << "success" << std::setw(11) << "median s" << std::setw(11) << "mean s"
+                  << std::setw(12) << "mean nodes" << "\n";
+        for (const auto &p : result.planners)
+            std::cout << std::left << std::setw(int(width)) << p.planner << std::right << std::setw(6) << p.runs
+                      << std::fixed << std::setprecision(2) << std::setw(9) << p.success << std::setprecision(4)
+                      << std::setw(11) << p.medianTime << std::setw(11) << p.meanTime << std::setprecision(1)
+                      << std::setw(12) << p.meanNodes << std::defaultfloat << "\n";
+        std::cout << "(" << result.runs << " runs of at most " << result.timeLimit << " s per planner, seed "
+                  << result.seed << ". success: fraction of runs with an exact solution; median s, mean s:\n"
+                     " solve time over all runs, an unsolved run counting with the time it was given; mean nodes:\n"
+                     " graph_states, the vertices of the planner's getPlannerData)\n";
+        std::cout << "log: " << result.log << "\n";
+        std::cout << "database: " << (result.database.empty() ? std::string("(not written)") : result.database) << "\n";
+        std::cout << "plot: " << (result.plot.empty() ? std::string("(not written)") : result.plot) << "\n";
+        std::cout << "json: " << result.jsonFile << "\n";
+        std::cout << result.json() << std::endl;
+        return 0;
+    }
+
+    int runGraph(const Arguments &a, tools::ScenarioWorld &world)
+    {
+        const tools::Scenario &scenario = world.scenario();
+        std::vector<affordance::Guidance> guidances;
+        if (a.guidance)
+        {
+            if (*a.guidance == "all")
+                guidances = {affordance::Guidance::None, affordance::Guidance::States, affordance::Guidance::Waypoints};
+            else
+            {
+                try
+                {
+                    guidances.push_back(affordance::guidanceFromName(*a.guidance));
+                }
+                catch (const std::invalid_argument &)
+                {
+                    throw UsageError("--guidance expects none, states, waypoint or all, not '" + *a.guidance + "'",
+                                     a.verb);
+                }
+            }
+        }
+        else
+        {
+            for (const tools::PlannerSpec &p : scenario.planners)
+                if (std::find(guidances.begin(), guidances.end(), p.graph) == guidances.end())
+                    guidances.push_back(p.graph);
+            if (guidances.empty())
+                guidances.push_back(affordance::Guidance::Waypoints);
+        }
+        const std::string dir = outputDirectory(a, scenario);
+        const bool haveDot = std::system("command -v dot > /dev/null 2>&1") == 0;
+        for (affordance::Guidance g : guidances)
+        {
+            const tools::ManipulationProblem problem = world.problem(g);
+            const graph::ConstraintGraph &cg = *problem.graph;
+            const std::string stem = joinPath(dir, scenario.name + "_" + affordance::guidanceName(g));
+            const std::string dotFile = stem + ".dot", pngFile = stem + ".png";
+            {
+                std::ofstream out(dotFile);
+                cg.writeDot(out);
+                if (!out)
+                    throw std::runtime_error("cannot write '" + dotFile + "'");
+            }
+            std::size_t waypointStates = 0, internal = 0, crossed = 0, waypoint = 0;
+            for (std::size_t i = 0; i < cg.stateCount(); ++i)
+                waypointStates += cg.state(static_cast<int>(i)).waypoint;
+            for (std::size_t i = 0; i < cg.transitionCount(); ++i)
+            {
+                const graph::GraphTransition &t = cg.transition(static_cast<int>(i));
+                internal += t.internal;
+                crossed += t.isCrossedFoliation();
+                waypoint += t.isWaypoint();
+            }
+            std::cout << "graph " << affordance::guidanceName(g) << ": " << cg.stateCount() << " states, "
+                      << cg.transitionCount() << " transitions (" << waypointStates << " way-point states; "
+                      << waypoint << " way-point, " << internal << " internal, " << crossed
+                      << " crossed-foliation transitions)\n";
+            std::cout << "  " << dotFile << "\n";
+            if (!haveDot)
+                std::cout << "  (Graphviz 'dot' not found: no PNG drawn)\n";
+            else
+            {
+                fs::remove(pngFile);
+                const std::string command = "dot -Tpng '" + dotFile + "' -o '" + pngFile + "'";
+                if (dotFile.find('\'') != std::string::npos || std::system(command.c_str()) != 0 ||
+                    !fs::exists(pngFile))
+                    std::cout << "  (dot -Tpng failed: no PNG drawn)\n";
+                else
+                    std::cout << "  " << pngFile << "\n";
+            }
+            std::cout << std::flush;
+        }
+        return 0;
+    }
+
+    /** The scenario's `seed` (a positive integer; the default of tools::Scenario if the key is
+        absent), read ahead of loadScenario(); empty if the file does not parse or the value is not
+        a positive integer (loadScenario() then reports the error). */
+    std::optional<unsigned long> scenarioSeed(const std::string &file)
+    {
+        try
+        {
+            const YAML::Node root = YAML::LoadFile(file);
+            if (root.IsMap() && !root["seed"])
+                return tools::Scenario().seed;  // loadScenario()'s default
+            if (root.IsMap() && root["seed"].IsScalar())
+            {
+                const std::string text = root["seed"].Scalar();
+                if (!text.empty() && text.size() < 10 && text.find_first_not_of("0123456789") == std::string::npos)
+                {
+                    const unsigned long seed = std::stoul(text);
+                    if (seed > 0)
+                        return seed;
+                }
+            }
+        }
+        catch (const std::exception &)
+        {
+        }
+        return std::nullopt;
+    }
+
+    int run(const Arguments &a)
+    {
+        ompl::msg::setLogLevel(a.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+        std::error_code ec;
+        if (!fs::is_regular_file(a.scenario, ec))
+            throw tools::ScenarioError("scenario file '" + a.scenario + "' not found");
+        // The seed goes in before anything random exists: loadScenario() already instantiates the
+        // planners (to check their parameters), and each OMPL planner or sampler draws its own seed
+        // from ompl::RNG when it is made. So the scenario's seed is read ahead of loadScenario().
+        const std::optional<unsigned long> early = a.seed ? a.seed : scenarioSeed(a.scenario);
+        if (early)
+            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(*early));
+        tools::Scenario scenario = tools::loadScenario(a.scenario);
+        if (!early || (!a.seed && *early != scenario.seed))
+            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(scenario.seed));  // late, OMPL warns
+        tools::ScenarioWorld world(std::move(scenario));
+        if (a.verb == "plan")
+            return runPlan(a, world);
+        if (a.verb == "benchmark")
+            return runBenchmark(a, world);
+        return runGraph(a, world);
+    }
+
+    /** An error message on one line (line breaks of nested messages become "; "). */
+    std::string oneLine(std::string message)
+    {
+        while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
+            message.pop_back();
+        std::string out;
+        for (char c : message)
+            if (c == '\n')
+                out += "; ";
+            else if (c != '\r')
+                out += c;
+        return out;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    Arguments arguments;
+    try
+    {
+        arguments = parseArguments(argc, argv);
+        if (arguments.help)
+        {
+            if (const VerbHelp *v = findVerb(arguments.verb))
+                printVerbHelp(std::cout, *v);
+            else
+                printProgramHelp(std::cout);
+            return 0;
+        }
+        return run(arguments);
+    }
+    catch (const UsageError &e)
+    {
+        std::cerr << program << ": " << oneLine(e.what()) << " (see '" << program << (e.verb.empty() ? "" : " " + e.verb)
+                  << " --help')" << std::endl;
+    }
+    catch (const tools::ScenarioError &e)
+    {
+        std::cerr << program << ": " << oneLine(e.what()) << std::endl;
+    }
+    catch (const affordance::DocumentationError &e)
+    {
+        std::cerr << program << ": " << oneLine(e.what()) << std::endl;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << program << ": " << oneLine(e.what()) << std::endl;
+    }
+    return 2;
+}

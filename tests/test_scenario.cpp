@@ -118,7 +118,8 @@ namespace
         return tools::loadScenarioString(yaml, source, modelDir);
     }
 
-    /* The message of the ScenarioError that loading (and, if world, building the world) throws. */
+    /* The message of the ScenarioError that loading (and, if world, building the world) throws.
+       OMPL_MANIP_PRINT_ERRORS=1 prints every message (to review their wording). */
     std::string errorOf(const std::string &yaml, bool world = false)
     {
         try

@@ -32,7 +32,8 @@ graph:
   crossed_foliation: true
   placement_margin: 0.002
   collision_step: 0.02
-  max_points_per_unit_length: 400
+  max_points_per_unit_length: 100
+  lipschitz: estimate
 start:
   joints:
     ur5/shoulder_pan_joint: -0.6
@@ -54,11 +55,11 @@ goal:
   objects:
     ball: {grasp: "ur5/gripper > ball/handle"}
 planners:
-  - {name: MRRT_waypoint, type: MRRT, graph: waypoint, parameters: {local_targets: 1}}
-  - {name: MRRT_states, type: MRRT, graph: states}
-  - {name: MRRT_none, type: MRRT, graph: none}
+  - {name: MRRT_waypoint, type: MRRT, graph: waypoint, parameters: {local_targets: 1, range: 0.35}}
+  - {name: MRRT_states, type: MRRT, graph: states, parameters: {local_targets: 1, range: 0.35}}
+  - {name: MRRT_none, type: MRRT, graph: none, parameters: {local_targets: 1, range: 0.35}}
   - {name: RRTConnect_none, type: RRTConnect, graph: none}
-time_limit: 30
-runs: 20
+time_limit: 20
+runs: 30
 seed: 1
 output: results/ur5_ball_in_box

@@ -25,7 +25,7 @@ namespace ompl_manip
 
         GraspConstraints makeGraspConstraints(const model::DeviceConstPtr &device, const std::string &name,
                                               int gripperFrame, int handleFrame, HandleType type,
-                                              double pregraspDistance)
+                                              double pregraspDistance, double lipschitz)
         {
             if (!device)
                 throw std::invalid_argument("makeGraspConstraints('" + name + "'): null device");
@@ -61,6 +61,10 @@ namespace ompl_manip
                                                                                 handleFrame);
                 g.parametrization = std::make_shared<constraints::Constraint>(cf, complement);
             }
+            if (lipschitz >= 0.0)
+                for (const auto &c : {g.grasp, g.pregrasp, g.parametrization})
+                    if (c)
+                        std::const_pointer_cast<constraints::DifferentiableFunction>(c->function())->setLipschitzConstant(lipschitz);
             return g;
         }
     }  // namespace affordance

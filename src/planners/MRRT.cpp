@@ -430,11 +430,10 @@ namespace ompl_manip
                 qt = guess;
                 tp.holdLockedComponents(qc, qt);
                 bool projected = tp.projectTarget(qt) == constraints::SolverStatus::Success;
-                if (projected && idx > 0 && cs.distance(qc, qt) < 1e-9)
-                {
-                    // The previous target already lies in this one (a pre-placement way-point is in the
-                    // grasp state): the chain has reached its destination there, then aims further at
-                    // the random configuration.
+                // The previous target may already lie in this one (a pre-placement way-point is in the
+                // grasp state): the chain then aims further, at the random configuration, and if that
+                // motion goes nowhere the way-point node itself becomes a node of the destination.
+                auto reachedHere = [&]() {
                     if (current->hidden && !g.state(S.destination).waypoint)
                     {
                         current->hidden = false;
@@ -442,25 +441,32 @@ namespace ompl_manip
                         current->state->as<graph::GraphStateSpace::StateType>()->graphState = S.destination;
                         current->component->nn->add(current);
                     }
+                };
+                bool atDestination = false;
+                if (projected && idx > 0 && cs.distance(qc, qt) < 1e-9)
+                {
+                    atDestination = true;
                     qt = qrand;
+                    if (localTargets_)
+                    {
+                        const double dr = cs.distance(qc, qrand);
+                        if (dr > range)
+                            cs.interpolate(qc, qrand, range / dr, qt);
+                    }
                     projected = tp.projectTarget(qt) == constraints::SolverStatus::Success;
                 }
                 if (!projected)
                 {
                     ++stats.projectionFailures;
+                    if (atDestination)
+                        reachedHere();
                     return;
                 }
                 const double d = cs.distance(qc, qt);
                 if (d < 1e-9)
                 {
                     // Already there: the current node is in the destination.
-                    if (current->hidden && !g.state(S.destination).waypoint)
-                    {
-                        current->hidden = false;
-                        current->graphState = S.destination;
-                        current->state->as<graph::GraphStateSpace::StateType>()->graphState = S.destination;
-                        current->component->nn->add(current);
-                    }
+                    reachedHere();
                     guess = qt;
                     continue;
                 }
@@ -479,7 +485,11 @@ namespace ompl_manip
                 if (!valid && path.points.size() >= 1)
                     ++stats.collisions;
                 if (path.points.size() < 2 || cs.distance(path.points.front(), path.points.back()) < 1e-9)
+                {
+                    if (atDestination)
+                        reachedHere();
                     return;
+                }
                 const Eigen::VectorXd end = path.points.back();
                 const bool reached = projectedPath && valid && !truncated;
                 int gs;

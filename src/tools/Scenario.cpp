@@ -373,7 +373,14 @@ namespace ompl_manip
                     if (const YAML::Node g = root["graph"])
                     {
                         checkKeys(g, "graph", {"crossed_foliation", "placement_margin", "collision_step",
-                                               "max_points_per_unit_length"});
+                                               "max_points_per_unit_length", "lipschitz"});
+                        if (const YAML::Node n = g["lipschitz"])
+                        {
+                            const std::string k = string(n, "graph.lipschitz");
+                            if (k != "bound" && k != "estimate")
+                                fail(n, "graph.lipschitz", "expected bound or estimate, got", k);
+                            s.estimateLipschitz = k == "estimate";
+                        }
                         if (const YAML::Node n = g["crossed_foliation"])
                             s.crossedFoliation = boolean(n, "graph.crossed_foliation");
                         if (const YAML::Node n = g["placement_margin"])
@@ -1224,6 +1231,7 @@ namespace ompl_manip
             options.guidance = guidance;
             options.crossedFoliation = scenario_.crossedFoliation;
             options.placementMargin = scenario_.placementMargin;
+            options.estimateLipschitz = scenario_.estimateLipschitz;
             graph::ConstraintGraphPtr g;
             try
             {

@@ -52,10 +52,11 @@ namespace ompl_manip
         };
 
         /** \brief Grasp constraints between two device frames (gripper frame, handle frame); `name` is the
-            pair's name ("ur5/gripper > ball/handle"), the constraints are named after it. */
+            pair's name ("ur5/gripper > ball/handle"), the constraints are named after it. A non-negative
+            `lipschitz` is set as the Lipschitz constant of the three functions (else their Appendix-A bound). */
         GraspConstraints makeGraspConstraints(const model::DeviceConstPtr &device, const std::string &name,
                                               int gripperFrame, int handleFrame, HandleType type,
-                                              double pregraspDistance);
+                                              double pregraspDistance, double lipschitz = -1.0);
 
         /** \brief A contact polygon on the device: its frame (origin at the centroid, X the outward
             normal, Y towards the first vertex) and its vertices in that frame's (y, z) plane. */

@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <functional>
+// GCC 12's libstdc++ <regex> trips -Wmaybe-uninitialized in its own std::function moves (a known
+// false positive under optimization and the sanitizers); silence it for that header only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
+#pragma GCC diagnostic pop
 #include <set>
 #include <stdexcept>
 

@@ -317,10 +317,16 @@ namespace ompl_manip
         {
             if (fraction)
                 *fraction = 0.0;
+            const auto q1 = space_->configuration(s1);
+            // A motion that goes nowhere is refused: interpolate() toward a configuration off the
+            // leaf stops at the leaf's closest point, and OMPL's RRTConnect, which connects "while
+            // advanced" without polling its termination condition, would add that same state
+            // forever (seen in the main job's baseline).
+            if (space_->configurationSpace().distance(q1, space_->configuration(s2)) < 1e-9)
+                return false;
             const int T = space_->admittingTransition(s1, s2);
             if (T < 0)
                 return false;
-            const auto q1 = space_->configuration(s1);
             // One workspace and the leaf set once for the whole walk (not per sample).
             auto ws = space_->workspace();
             auto &tp = space_->transitionProjector(*ws, T);

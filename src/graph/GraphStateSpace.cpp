@@ -151,6 +151,28 @@ namespace ompl_manip
             const Eigen::VectorXd qf = configuration(from);
             const Eigen::VectorXd qt = configuration(to);
             const int toGraphState = graphStateOf(to);
+            {
+                auto guardWs = workspace();
+                auto *ws = &*guardWs;
+                // OMPL's RRTConnect connects "while advanced" without polling its termination condition;
+                // steps along a leaf toward a configuration off it may shrink without end or creep along
+                // the leaf (seen on the main job's baseline: one solve never returned). After
+                // maxStepsTowardOneTarget consecutive calls toward the same configuration (a reachable one takes
+                // distance / range of them), stay put: the motion then goes nowhere, which the motion validator refuses, and the connection stops.
+                constexpr unsigned int maxStepsTowardOneTarget = 50;
+                if (ws->interpolationTarget.size() == qt.size() && ws->interpolationTarget == qt)
+                    ++ws->interpolationSteps;
+                else
+                {
+                    ws->interpolationTarget = qt;
+                    ws->interpolationSteps = 1;
+                }
+                if (ws->interpolationSteps > maxStepsTowardOneTarget)
+                {
+                    copyState(state, from);
+                    return;
+                }
+            }
             int T = admittingTransition(from, to);
             if (T < 0)
             {
@@ -158,6 +180,7 @@ namespace ompl_manip
                 // of from's state that `from` lies in (the state's loop, usually).
                 const int g = graphStateOf(from);
                 auto ws = workspace();
+
                 if (g >= 0)
                     for (int c : graph_->state(g).outgoing)
                         if (!graph_->transition(c).isWaypoint() &&

@@ -86,6 +86,10 @@ namespace ompl_manip
                 std::vector<std::unique_ptr<TransitionProjector>> transitions;
                 std::vector<std::unique_ptr<constraints::NewtonRaphsonSolver>> states;
                 constraints::FunctionWorkspace functions;
+                /** interpolate(): the last target and how many consecutive calls aimed at it (a guard
+                    against OMPL's RRTConnect connecting without end, see interpolate()). */
+                Eigen::VectorXd interpolationTarget;
+                unsigned int interpolationSteps{0};
             };
             using WorkspacePool = util::WorkspacePool<Workspace>;
             /** \brief A workspace of the pool (released when the handle goes out of scope). */

@@ -77,6 +77,9 @@ def main():
             times.append([t for t, _ in rows if t is not None])
             success.append(100.0 * sum(1 for _, s in rows if s) / max(1, len(rows)))
         axes[0].boxplot(times, labels=names)
+        positive = [t for ts in times for t in ts if t > 0]
+        if positive and max(positive) > 100 * min(positive):
+            axes[0].set_yscale("log")  # milliseconds and time-outs on one axis, as Planner Arena offers
         axes[0].set_ylabel("time (s)")
         axes[0].set_title("solve time")
         axes[1].bar(range(len(names)), success, tick_label=names, color="tab:green")

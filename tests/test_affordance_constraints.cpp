@@ -972,18 +972,7 @@ namespace
 
     std::string typeName(HandleType t)
     {
-        switch (t)
-        {
-            case HandleType::Fixed:
-                return "fixed";
-            case HandleType::Axial:
-                return "axial";
-            case HandleType::Long:
-                return "long";
-            case HandleType::LongAxial:
-                return "long-axial";
-        }
-        return "?";
+        return affordance::handleTypeName(t);
     }
 
     /* The full 6-row error [v, ω] restricted to a mask. */

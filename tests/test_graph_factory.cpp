@@ -132,6 +132,18 @@ namespace
         return out;
     }
 
+    /** The UR5-like arm's gripper, at the origin of gripper_link. */
+    affordance::Documentation ur5Documentation()
+    {
+        affordance::Documentation ur5;
+        affordance::Gripper g;
+        g.name = "gripper";
+        g.link = "gripper_link";
+        g.clearance = 0.04;
+        ur5.grippers.push_back(g);
+        return ur5;
+    }
+
     const std::string G = "ur5/gripper > box/handle";
     const std::string R = "ur5/gripper < box/handle";
 }  // namespace
@@ -307,12 +319,7 @@ TEST(GraphFactory, ArticulatedObjectIsAlwaysPlaced)
         "<axis xyz='1 0 0'/><limit lower='0' upper='0.3' effort='1' velocity='1'/></joint></robot>",
         model::RootJoint::fixed(model::Transform::fromXyzRpy({0.5, 0, 0.5}, {0, 0, 0})));
     affordance::GraphFactory factory(device);
-    affordance::Documentation ur5;
-    affordance::Gripper g;
-    g.name = "gripper";
-    g.link = "gripper_link";
-    g.clearance = 0.04;
-    ur5.grippers.push_back(g);
+    const affordance::Documentation ur5 = ur5Documentation();
     factory.addDocumentation("ur5", ur5);
     affordance::Documentation drawer;
     drawer.file = "drawer.srdf";
@@ -373,12 +380,7 @@ TEST(GraphFactory, InconsistentDocumentationIsRejected)
     noContact.file = "box.srdf";
     noContact.handles.push_back(handle("handle", affordance::HandleType::Axial));
     factory.addDocumentation("box", noContact);
-    affordance::Documentation ur5;
-    affordance::Gripper g;
-    g.name = "gripper";
-    g.link = "gripper_link";
-    g.clearance = 0.04;
-    ur5.grippers.push_back(g);
+    const affordance::Documentation ur5 = ur5Documentation();
     factory.addDocumentation("ur5", ur5);
     try
     {

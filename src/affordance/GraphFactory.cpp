@@ -108,26 +108,21 @@ namespace ompl_manip
             };
             // Check everything before adding anything, so that a bad file leaves the device unchanged.
             std::set<std::string> names;
+            // Grippers and handles: a frame on a known link, a name used once, a positive clearance.
+            auto checkFrameElement = [&](const std::string &element, const std::string &name, const std::string &link,
+                                         double clearance) {
+                linkOf(element, name, link);
+                checkFree(element, name, modelName + "/" + name);
+                if (!names.insert(name).second)
+                    throw DocumentationError(file + ": <" + element + " name=\"" + name + "\">: name used twice");
+                if (!(clearance > 0.0))
+                    throw DocumentationError(file + ": <" + element + " name=\"" + name + "\">: clearance " +
+                                             std::to_string(clearance) + " is not > 0");
+            };
             for (const auto &g : doc.grippers)
-            {
-                linkOf("gripper", g.name, g.link);
-                checkFree("gripper", g.name, modelName + "/" + g.name);
-                if (!names.insert(g.name).second)
-                    throw DocumentationError(file + ": <gripper name=\"" + g.name + "\">: name used twice");
-                if (!(g.clearance > 0.0))
-                    throw DocumentationError(file + ": <gripper name=\"" + g.name + "\">: clearance " +
-                                             std::to_string(g.clearance) + " is not > 0");
-            }
+                checkFrameElement("gripper", g.name, g.link, g.clearance);
             for (const auto &h : doc.handles)
-            {
-                linkOf("handle", h.name, h.link);
-                checkFree("handle", h.name, modelName + "/" + h.name);
-                if (!names.insert(h.name).second)
-                    throw DocumentationError(file + ": <handle name=\"" + h.name + "\">: name used twice");
-                if (!(h.clearance > 0.0))
-                    throw DocumentationError(file + ": <handle name=\"" + h.name + "\">: clearance " +
-                                             std::to_string(h.clearance) + " is not > 0");
-            }
+                checkFrameElement("handle", h.name, h.link, h.clearance);
             for (const auto &c : doc.contacts)
             {
                 linkOf("contact", c.name, c.link);

@@ -1,7 +1,5 @@
 #include "ompl_manip/graph/ConstraintGraph.h"
 
-#include <Eigen/SVD>
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -428,17 +426,15 @@ namespace ompl_manip
             jacobian_.resize(rows, nv);
             Eigen::Ref<Eigen::MatrixXd> J(jacobian_);
             set.error(from, ws_, error_, &J);
-            // The preconditioner of NewtonRaphsonSolver: the default JacobiSVD<MatrixXd> is also instantiated inside
-            // libompl, and two builds of one template in one process must not differ (asserts).
-            const Eigen::JacobiSVD<Eigen::MatrixXd, Eigen::HouseholderQRPreconditioner> svd(jacobian_, Eigen::ComputeFullV);
-            const Eigen::VectorXd &sigma = svd.singularValues();
+            svd_.compute(jacobian_, Eigen::ComputeFullV);  // sized once: no allocation after the first call
+            const Eigen::VectorXd &sigma = svd_.singularValues();
             const double threshold = 1e-8 * std::max(1.0, sigma.size() ? sigma(0) : 0.0);
             int rank = 0;
             while (rank < sigma.size() && sigma(rank) > threshold)
                 ++rank;
             if (rank == 0)
                 return;
-            const auto nullSpace = svd.matrixV().rightCols(nv - rank);
+            const auto nullSpace = svd_.matrixV().rightCols(nv - rank);
             for (const auto &c : graph_->space()->components())
                 if (nullSpace.middleRows(c.iv, c.nv).norm() < 1e-6)
                     to.segment(c.iq, c.nq) = from.segment(c.iq, c.nq);

@@ -27,6 +27,8 @@
 
 #include "ompl_manip/projection/PathProjector.h"
 
+#include <Eigen/SVD>
+
 #include <ompl/util/ClassForward.h>
 
 #include <ostream>
@@ -223,6 +225,10 @@ namespace ompl_manip
             constraints::FunctionWorkspace ws_;
             Eigen::VectorXd rhs_, error_;
             Eigen::MatrixXd jacobian_;
+            /** holdLockedComponents: the null space of the reachability set's Jacobian. The preconditioner
+                of NewtonRaphsonSolver: the default JacobiSVD<MatrixXd> is also instantiated inside libompl,
+                and two builds of one template in one process must not differ (Eigen asserts). */
+            Eigen::JacobiSVD<Eigen::MatrixXd, Eigen::HouseholderQRPreconditioner> svd_;
         };
     }  // namespace graph
 }  // namespace ompl_manip

@@ -45,6 +45,7 @@ set(OMPL_MANIP_SOURCES
   src/model/ConfigurationSpace.cpp
   src/model/Device.cpp
   src/model/UrdfLoader.cpp
+  src/model/PathWalker.cpp
   src/collision/MeshLoader.cpp
   src/collision/CollisionScene.cpp
   src/collision/CollisionChecker.cpp

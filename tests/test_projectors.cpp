@@ -16,7 +16,7 @@
  *      unless one of its samples lands exactly on the singular line y = 0;
  *  (d) refusals partway return the longest validated prefix (x·y = 0, the parabola, the
  *      hyperbola x² − y² = 0.04); Progressive and RHP refuse to cross between the hyperbola's
- *      branches — Global does not (a disabled test documents this limitation of Alg. 2.2);
+ *      branches, and so does Global with the one-ball condition (Alg. 2.2's overlap accepted jumps);
  *  (e) names of the projector types, a start off the constraints.
  * Deterministic: no randomness, no timing. */
 #include <ompl_manip/constraints/Functions.h>
@@ -607,14 +607,13 @@ TEST(ProjectorHyperbola, ProgressiveAndRecursiveHermiteRefuseToCrossBetweenBranc
     }
 }
 
-/* KNOWN LIMITATION, disabled so that it shows in every test run. Global accepts a pair of IPs
-   when the union of their continuity balls covers the segment (Alg. 2.2). Lemma 2.1 makes one
-   Newton iteration continuous on each ball, not the converged projection: from (−√2.29, −1.5)
-   to (0.2, 0), σ = 4.26 and 0.4, K‖Δ‖ = 4.55 < 4.66, so Global returns (q0, qe) as a certified
-   path although proj(straight(q0, qe)) jumps from x ≈ −0.2 to x ≈ +0.22 near t = 0.87 (20 of
-   these 21 segments are accepted). Progressive (one ball, and the projected IP must lie in it)
-   refuses them all. Enable when Global's certificate is strengthened. */
-TEST(ProjectorHyperbola, DISABLED_GlobalRefusesToCrossBetweenBranches)
+/* Alg. 2.2 as published accepts a pair of IPs when the union of their continuity balls covers the
+   segment: from (−√2.29, −1.5) to (0.2, 0), σ = 4.26 and 0.4, K‖Δ‖ = 4.55 < 4.66, so it returned
+   (q0, qe) as a certified path although proj(straight(q0, qe)) jumps from x ≈ −0.2 to x ≈ +0.22
+   near t = 0.87 (20 of these 21 segments were accepted). Lemma 2.1 makes one Newton iteration
+   continuous on each ball, not the converged projection; our Global asks, as Progressive does,
+   for one IP inside the other's ball (4.55 < max(4.26, 0.4) fails), and refuses them all. */
+TEST(ProjectorHyperbola, GlobalRefusesToCrossBetweenBranches)
 {
     auto space = box(-2.0, 2.0);
     auto p = make(ProjectorType::Global, space, hyperbolaSet());

@@ -64,7 +64,7 @@ namespace ompl_manip
             if (lipschitz >= 0.0)
                 for (const auto &c : {g.grasp, g.pregrasp, g.parametrization})
                     if (c)
-                        std::const_pointer_cast<constraints::DifferentiableFunction>(c->function())->setLipschitzConstant(lipschitz);
+                        std::const_pointer_cast<constraints::DifferentiableFunction>(c->function())->setLipschitzConstant(lipschitz, false);
             return g;
         }
     }  // namespace affordance

@@ -91,24 +91,21 @@ namespace ompl_manip
             if (!(resolution > 0.0))
                 throw std::invalid_argument("CollisionChecker::isPathValid: resolution must be positive");
             const auto &space = scene_->device()->configurationSpace();
-            const double d = space.distance(q0, q1);
-            const int steps = std::max(1, static_cast<int>(std::ceil(d / resolution)));
-            double lastValid = 0.0;
-            for (int k = 1; k <= steps; ++k)
-            {
-                const double t = static_cast<double>(k) / steps;
-                space.interpolate(q0, q1, t, q_);
-                if (!isValid(q_, report))
-                {
-                    if (validFraction)
-                        *validFraction = lastValid;
-                    return false;
-                }
-                lastValid = t;
-            }
+            ends_.resize(2);
+            ends_[0] = q0;
+            ends_[1] = q1;
+            model::PathWalker walker(space);
+            model::WalkSettings settings;
+            settings.step = resolution;
+            const auto r = walker.walk(ends_, walker.straight(ends_),
+                                       [&](const Eigen::Ref<const Eigen::VectorXd> &q) { return isValid(q, report); },
+                                       model::WalkOrder::Prefix, settings);
             if (validFraction)
-                *validFraction = 1.0;
-            return true;
+            {
+                const double d = space.distance(q0, q1);
+                *validFraction = r.valid() ? 1.0 : (d > 0.0 ? std::min(1.0, r.t) : 0.0);
+            }
+            return r.valid();
         }
     }  // namespace collision
 }  // namespace ompl_manip

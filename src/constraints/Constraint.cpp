@@ -248,6 +248,14 @@ namespace ompl_manip
             return std::sqrt(s);
         }
 
+        bool ConstraintSet::lipschitzIsBound() const
+        {
+            for (const auto &entry : entries_)
+                if (!entry.constraint->function()->lipschitzIsBound())
+                    return false;
+            return true;
+        }
+
         std::string ConstraintSet::describe() const
         {
             std::ostringstream out;

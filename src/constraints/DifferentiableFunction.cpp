@@ -44,13 +44,25 @@ namespace ompl_manip
                 throw std::invalid_argument("DifferentiableFunction '" + name_ + "': empty input or output");
         }
 
-        void DifferentiableFunction::setLipschitzConstant(double K)
+        bool DifferentiableFunction::hasFlatError() const
+        {
+            for (std::size_t i = 0; i < outputSpace_.components().size(); ++i)
+            {
+                const auto type = outputSpace_.components()[i].type;
+                if (type != model::ComponentType::RealVector && type != model::ComponentType::SO2)
+                    return false;
+            }
+            return true;
+        }
+
+        void DifferentiableFunction::setLipschitzConstant(double K, bool proven)
         {
             if (!(K >= 0.0) || !std::isfinite(K))
                 throw std::invalid_argument("DifferentiableFunction '" + name_ +
                                             "': Lipschitz constant must be finite and non-negative, got " +
                                             std::to_string(K));
             userLipschitz_ = K;
+            userLipschitzProven_ = proven;
         }
 
         Eigen::VectorXd DifferentiableFunction::value(const Eigen::Ref<const Eigen::VectorXd> &q) const

@@ -449,6 +449,14 @@ namespace ompl_manip
             }
         }
 
+        bool FunctionStack::analyticLipschitzIsBound() const
+        {
+            for (const auto &f : functions_)
+                if (!f->lipschitzIsBound())
+                    return false;
+            return true;
+        }
+
         double FunctionStack::analyticLipschitzConstant() const
         {
             double s = 0.0;

@@ -286,11 +286,18 @@ namespace ompl_manip
                 constraints_.error(q, workspace_, stackedError_, &J);
             }
             rank_ = 0;
+            activeRows_ = 0;
             if (stacked_.rows() == 0)
                 return 0.0;
+            if (!stacked_.allFinite())
+            {
+                activeRows_ = static_cast<int>(stacked_.rows());  // rank 0 < active rows: not regular
+                return 0.0;
+            }
             if (stacked_.rows() == 1)
             {
                 const double s0 = stacked_.norm();  // one row: its norm is the singular value
+                activeRows_ = s0 > 0.0 ? 1 : 0;
                 rank_ = s0 > 1e-12 ? 1 : 0;
                 return rank_ ? s0 : 0.0;
             }
@@ -301,6 +308,7 @@ namespace ompl_manip
             for (int r = 0; r < stacked_.rows(); ++r)
                 if (stacked_.row(r).squaredNorm() > 0.0)
                     ++nonZero;
+            activeRows_ = nonZero;
             if (nonZero == 0)
                 return 0.0;
             if (nonZero <= stacked_.cols())
@@ -350,6 +358,13 @@ namespace ompl_manip
                     ++rank_;
                 }
             return smallest;
+        }
+
+        void NewtonRaphsonSolver::jacobian(const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::MatrixXd &J)
+        {
+            J.resize(constraints_.rows(), space_->nv());
+            Eigen::Ref<Eigen::MatrixXd> ref(J);
+            constraints_.error(q, workspace_, stackedError_, &ref);
         }
 
         bool NewtonRaphsonSolver::isSatisfied(const Eigen::Ref<const Eigen::VectorXd> &q)

@@ -2,6 +2,7 @@
 
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -132,11 +133,62 @@ namespace ompl_manip
             return solver->solve(q) == constraints::SolverStatus::Success;
         }
 
+        bool GraphStateSpace::admits(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
+                                     const Eigen::Ref<const Eigen::VectorXd> &q2, Workspace &ws) const
+        {
+            if (transition < 0 || transition >= static_cast<int>(graph_->transitionCount()))
+                return false;
+            const auto &T = graph_->transition(transition);
+            const double tol = solverSettings().tolerance;
+            return !T.isWaypoint() && graph_->contains(T.state, q1, ws.functions, tol) &&
+                   graph_->contains(T.state, q2, ws.functions, tol) && graph_->sameLeaf(transition, q1, q2, ws.functions, tol);
+        }
+
+        int GraphStateSpace::motionTransition(const ompl::base::State *s1, const ompl::base::State *s2) const
+        {
+            // The transition a state was produced along (its label) comes first: interpolation between
+            // two states of one segment follows that segment's transition and leaf.
+            const auto q1 = configuration(s1);
+            const auto q2 = configuration(s2);
+            {
+                auto ws = workspace();
+                for (int label : {s2->as<StateType>()->transition, s1->as<StateType>()->transition})
+                    if (admits(label, q1, q2, *ws))
+                        return label;
+            }
+            return admittingTransition(s1, s2);
+        }
+
+        bool GraphStateSpace::motionPath(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
+                                         const Eigen::Ref<const Eigen::VectorXd> &q2, Workspace &ws,
+                                         projection::PathProjection &path) const
+        {
+            auto &tp = transitionProjector(ws, transition);
+            tp.setLeafFrom(q1);
+            const auto &cs = configurationSpace();
+            if (tp.projectPath(q1, q2, path) && cs.distance(path.points.back(), q2) < 1e-6)
+                return true;
+            // The certificate is not symmetric (σ differs at the two ends): a motion whose reverse is
+            // certified is the same curve (proj(straight(a, b)(t)) = proj(straight(b, a)(1 − t))).
+            projection::PathProjection reverse;
+            tp.setLeafFrom(q2);
+            if (tp.projectPath(q2, q1, reverse) && cs.distance(reverse.points.back(), q1) < 1e-6)
+            {
+                std::reverse(reverse.points.begin(), reverse.points.end());
+                reverse.points.front() = q1;
+                path = std::move(reverse);
+                tp.setLeafFrom(q1);
+                return true;
+            }
+            tp.setLeafFrom(q1);
+            return false;
+        }
+
         void GraphStateSpace::interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                                           ompl::base::State *state) const
         {
             // OMPL's contract: t = 0 gives `from`, t = 1 gives `to` (whether a transition admits the
-            // motion is the motion validator's business).
+            // motion is the motion validator's business). The result depends on the arguments only.
             if (t <= 0.0)
             {
                 copyState(state, from);
@@ -150,94 +202,41 @@ namespace ompl_manip
             // Copies: `state` may be `from` or `to` (OMPL allows overlapping arguments).
             const Eigen::VectorXd qf = configuration(from);
             const Eigen::VectorXd qt = configuration(to);
-            const int toGraphState = graphStateOf(to);
-            {
-                auto guardWs = workspace();
-                auto *ws = &*guardWs;
-                // OMPL's RRTConnect connects "while advanced" without polling its termination condition;
-                // steps along a leaf toward a configuration off it may shrink without end or creep along
-                // the leaf (seen on the main job's baseline: one solve never returned). After
-                // maxStepsTowardOneTarget consecutive calls toward the same configuration (a reachable one takes
-                // distance / range of them), stay put: the motion then goes nowhere, which the motion validator refuses, and the connection stops.
-                constexpr unsigned int maxStepsTowardOneTarget = 50;
-                if (ws->interpolationTarget.size() == qt.size() && ws->interpolationTarget == qt)
-                    ++ws->interpolationSteps;
-                else
-                {
-                    ws->interpolationTarget = qt;
-                    ws->interpolationSteps = 1;
-                }
-                if (ws->interpolationSteps > maxStepsTowardOneTarget)
-                {
-                    copyState(state, from);
-                    return;
-                }
-            }
-            int T = admittingTransition(from, to);
-            if (T < 0)
+            const int fromGraphState = graphStateOf(from);
+            int T = motionTransition(from, to);
+            auto ws = workspace();
+            if (T < 0 && fromGraphState >= 0)
             {
                 // No transition admits from → to: move toward `to` on the leaf of the first transition
                 // of from's state that `from` lies in (the state's loop, usually).
-                const int g = graphStateOf(from);
-                auto ws = workspace();
-
-                if (g >= 0)
-                    for (int c : graph_->state(g).outgoing)
-                        if (!graph_->transition(c).isWaypoint() &&
-                            graph_->contains(graph_->transition(c).state, qf, ws->functions, solverSettings().tolerance))
-                        {
-                            T = c;
-                            break;
-                        }
+                for (int c : graph_->state(fromGraphState).outgoing)
+                    if (!graph_->transition(c).isWaypoint() &&
+                        graph_->contains(graph_->transition(c).state, qf, ws->functions, solverSettings().tolerance))
+                    {
+                        T = c;
+                        break;
+                    }
             }
+            auto *s = state->as<StateType>();
             if (T < 0)
             {
                 copyState(state, from);
                 return;
             }
-            // One workspace, the leaf set once, for the path and the point on it.
-            auto ws = workspace();
-            auto &tp = transitionProjector(*ws, T);
-            tp.setLeafFrom(qf);
             projection::PathProjection path;
-            tp.projectPath(qf, qt, path);
-            const auto &P = path.points;
-            if (P.size() < 2 || t <= 0.0)
-            {
-                copyState(state, from);
-                return;
-            }
-            double total = 0.0;
-            for (std::size_t i = 1; i < P.size(); ++i)
-                total += configurationSpace().distance(P[i - 1], P[i]);
-            const double target = std::min(t, 1.0) * total;
-            double acc = 0.0;
+            const bool reached = motionPath(T, qf, qt, *ws, path);
             auto out = configuration(state);
-            out = P.back();
-            for (std::size_t i = 1; i < P.size(); ++i)
-            {
-                const double d = configurationSpace().distance(P[i - 1], P[i]);
-                if (acc + d >= target)
-                {
-                    const double local = d > 0.0 ? std::min(1.0, (target - acc) / d) : 1.0;
-                    if (local >= 1.0)
-                        out = P[i];
-                    else if (!tp.pathProjector().interpolate(P[i - 1], P[i], local, out))
-                        out = P[i - 1];
-                    break;
-                }
-                acc += d;
-            }
-            auto *s = state->as<StateType>();
-            s->leaf = -1;
-            if (t >= 1.0 && path.success && configurationSpace().distance(P.back(), qt) < 1e-9)
-                s->graphState = toGraphState;
+            if (path.points.empty())
+                out = qf;
             else
             {
-                const int g = labelState(state);
-                if (g < 0)
-                    s->graphState = graph_->transition(T).state;
+                auto &tp = transitionProjector(*ws, T);
+                pointOnMotion(path.points, tp.pathProjector().curve(path.points), reached, qf, qt, t, out);
             }
+            s->leaf = -1;
+            s->transition = T;
+            const int g = graph_->stateOf(out, ws->functions, solverSettings().tolerance);
+            s->graphState = g >= 0 ? g : graph_->transition(T).state;
         }
 
         void GraphStateSpace::sanityChecks() const
@@ -341,59 +340,31 @@ namespace ompl_manip
             if (fraction)
                 *fraction = 0.0;
             const auto q1 = space_->configuration(s1);
-            // A motion that goes nowhere is refused: interpolate() toward a configuration off the
-            // leaf stops at the leaf's closest point, and OMPL's RRTConnect, which connects "while
-            // advanced" without polling its termination condition, would add that same state
-            // forever (seen in the main job's baseline).
-            if (space_->configurationSpace().distance(q1, space_->configuration(s2)) < 1e-9)
+            const auto q2 = space_->configuration(s2);
+            // A motion that goes nowhere is refused (with GraphStateSpace::interpolate's rule for
+            // unreachable targets, this ends OMPL's RRTConnect connect loop, which does not poll its
+            // termination condition).
+            if (space_->configurationSpace().distance(q1, q2) < 1e-9)
                 return false;
-            const int T = space_->admittingTransition(s1, s2);
+            const int T = space_->motionTransition(s1, s2);
             if (T < 0)
                 return false;
             // One workspace and the leaf set once for the whole walk (not per sample).
             auto ws = space_->workspace();
-            auto &tp = space_->transitionProjector(*ws, T);
-            tp.setLeafFrom(q1);
             projection::PathProjection path;
-            const bool reached = tp.projectPath(q1, space_->configuration(s2), path);
-            const auto &P = path.points;
-            const auto &cs = space_->configurationSpace();
-            const double resolution = si_->getStateValidityCheckingResolution() * space_->getMaximumExtent();
-            ompl::base::State *scratch = space_->allocState();
-            space_->copyState(scratch, s1);
-            auto q = space_->configuration(scratch);
-            double total = 0.0;
-            for (std::size_t i = 1; i < P.size(); ++i)
-                total += cs.distance(P[i - 1], P[i]);
-            double acc = 0.0, lastGood = 0.0;
-            bool valid = !P.empty();
-            for (std::size_t i = 1; valid && i < P.size(); ++i)
-            {
-                const double d = cs.distance(P[i - 1], P[i]);
-                const int steps = std::max(1, static_cast<int>(std::ceil(d / resolution)));
-                for (int k = 1; k <= steps; ++k)
-                {
-                    const double t = static_cast<double>(k) / steps;
-                    const bool onPath = k == steps ? (q = P[i], true) : tp.pathProjector().interpolate(P[i - 1], P[i], t, q);
-                    if (!onPath || !si_->isValid(scratch))
-                    {
-                        valid = false;
-                        break;
-                    }
-                    lastGood = acc + t * d;
-                    if (lastValid)
-                    {
-                        space_->copyState(lastValid, scratch);
-                        space_->labelState(lastValid);
-                    }
-                }
-                acc += d;
-            }
-            space_->freeState(scratch);
-            const bool ok = valid && reached && cs.distance(P.back(), space_->configuration(s2)) < 1e-6;
-            if (fraction)
-                *fraction = ok ? 1.0 : (total > 0.0 ? std::min(1.0, lastGood / total) : 0.0);
-            return ok;
+            const bool reached = space_->motionPath(T, q1, q2, *ws, path);
+            if (path.points.empty())
+                return false;
+            auto &tp = space_->transitionProjector(*ws, T);
+            return space_->walkMotion(
+                si_, path.points, reached, s1, lastValid, fraction,
+                [&tp](const std::vector<Eigen::VectorXd> &P) { return tp.pathProjector().curve(P); },
+                [this, T](ompl::base::State *st) {
+                    auto *gs = st->as<GraphStateSpace::StateType>();
+                    gs->transition = T;
+                    if (space_->labelState(st) < 0)
+                        gs->graphState = space_->graph().transition(T).state;
+                });
         }
 
     }  // namespace graph

@@ -278,37 +278,23 @@ namespace ompl_manip
             return *slot;
         }
 
+        model::WalkSettings MRRT::walkSettings() const
+        {
+            model::WalkSettings w;
+            w.step = si_->getStateValidityCheckingResolution() * space_->getMaximumExtent();
+            return w;
+        }
+
         bool MRRT::pathValid(graph::TransitionProjector &tp, const projection::PathProjection &path)
         {
-            // All or nothing: IPs first, then each segment by bisection (van der Corput order), so
-            // that a collision in the middle of a long connection is found early.
-            const auto &P = path.points;
-            const auto &cs = space_->configurationSpace();
-            const double resolution = si_->getStateValidityCheckingResolution() * space_->getMaximumExtent();
-            for (std::size_t i = 1; i < P.size(); ++i)
-                if (!isValid(P[i]))
-                    return false;
-            // The samples are those of validPrefix (k / steps on each segment), visited by decreasing
-            // largest power-of-two divisor of k: the middle first, then the quarters, …
-            Eigen::VectorXd q(cs.nq());
-            for (std::size_t i = 1; i < P.size(); ++i)
-            {
-                const double d = cs.distance(P[i - 1], P[i]);
-                const int steps = std::max(1, static_cast<int>(std::ceil(d / resolution)));
-                int h = 1;
-                while (2 * h < steps)
-                    h *= 2;
-                for (; h >= 1; h /= 2)
-                    for (int k = h; k < steps; k += 2 * h)
-                    {
-                        if (ptc_ && (*ptc_)())
-                            return false;
-                        if (!tp.pathProjector().interpolate(P[i - 1], P[i], static_cast<double>(k) / steps, q) ||
-                            !isValid(q))
-                            return false;
-                    }
-            }
-            return true;
+            // All or nothing, samples checked by bisection (van der Corput order), so that a collision in
+            // the middle of a long connection is found early.
+            model::PathWalker walker(space_->configurationSpace());
+            return walker
+                .walk(path.points, tp.pathProjector().curve(path.points),
+                      [this](const Eigen::Ref<const Eigen::VectorXd> &q) { return isValid(q); },
+                      model::WalkOrder::Bisection, walkSettings(), [this]() { return ptc_ && (*ptc_)(); })
+                .valid();
         }
 
         bool MRRT::isValid(const Eigen::Ref<const Eigen::VectorXd> &q)
@@ -317,64 +303,35 @@ namespace ompl_manip
             return si_->isValid(scratch_);
         }
 
-        bool MRRT::validPrefix(graph::TransitionProjector &tp, projection::PathProjection &path)
+        bool MRRT::validPrefix(graph::TransitionProjector &tp, projection::PathProjection &path, bool *collided)
         {
             auto &P = path.points;
-            const auto &cs = space_->configurationSpace();
-            const double resolution = si_->getStateValidityCheckingResolution() * space_->getMaximumExtent();
-            Eigen::VectorXd q(cs.nq()), lastGood(cs.nq());
-            for (std::size_t i = 1; i < P.size(); ++i)
+            model::PathWalker walker(space_->configurationSpace());
+            const auto valid = [this](const Eigen::Ref<const Eigen::VectorXd> &q) { return isValid(q); };
+            const auto interrupt = [this]() { return ptc_ && (*ptc_)(); };
+            const model::WalkResult r =
+                walker.walk(P, tp.pathProjector().curve(P), valid, model::WalkOrder::Prefix, walkSettings(), interrupt);
+            if (collided)
+                *collided = r.end == model::WalkEnd::Invalid;
+            if (r.valid())
+                return true;
+            // Keep the IPs up to the segment of the last valid sample, then a freshly certified piece up to
+            // that sample (it lies on the projected segment, but the segment to it must carry its own
+            // certificate), checked all or nothing.
+            const std::size_t keep = std::min(P.size(), r.segment + 1);
+            std::vector<Eigen::VectorXd> kept(P.begin(), P.begin() + static_cast<std::ptrdiff_t>(keep));
+            if (r.t > 0.0 && r.end != model::WalkEnd::Interrupted)
             {
-                const double d = cs.distance(P[i - 1], P[i]);
-                const int steps = std::max(1, static_cast<int>(std::ceil(d / resolution)));
-                lastGood = P[i - 1];
-                for (int k = 1; k <= steps; ++k)
-                {
-                    bool ok;
-                    if (ptc_ && (*ptc_)())
-                        ok = false;  // stop: keep the prefix checked so far
-                    else if (k == steps)
-                    {
-                        q = P[i];
-                        ok = isValid(q);
-                    }
-                    else
-                        ok = tp.pathProjector().interpolate(P[i - 1], P[i], static_cast<double>(k) / steps, q) && isValid(q);
-                    if (!ok)
-                    {
-                        // Keep the IPs before this segment, then a freshly certified piece up to the last
-                        // valid sample of the segment (the sample lies on the projected segment, but the
-                        // segment to it must carry its own certificate).
-                        std::vector<Eigen::VectorXd> kept(P.begin(), P.begin() + static_cast<std::ptrdiff_t>(i));
-                        if (k > 1)
-                        {
-                            projection::PathProjection piece;
-                            if (tp.projectPath(P[i - 1], lastGood, piece) && piece.points.size() >= 2)
-                            {
-                                bool pieceValid = true;
-                                for (std::size_t j = 1; j < piece.points.size() && pieceValid; ++j)
-                                {
-                                    const double dj = cs.distance(piece.points[j - 1], piece.points[j]);
-                                    const int sj = std::max(1, static_cast<int>(std::ceil(dj / resolution)));
-                                    for (int m = 1; m <= sj && pieceValid; ++m)
-                                        pieceValid = (m == sj ? (q = piece.points[j], true)
-                                                              : tp.pathProjector().interpolate(piece.points[j - 1],
-                                                                                               piece.points[j],
-                                                                                               static_cast<double>(m) / sj, q)) &&
-                                                     isValid(q);
-                                }
-                                if (pieceValid)
-                                    kept.insert(kept.end(), piece.points.begin() + 1, piece.points.end());
-                            }
-                        }
-                        P = std::move(kept);
-                        path.success = false;
-                        return false;
-                    }
-                    lastGood = q;
-                }
+                projection::PathProjection piece;
+                if (tp.projectPath(kept.back(), r.lastValid, piece) && piece.points.size() >= 2 &&
+                    walker.walk(piece.points, tp.pathProjector().curve(piece.points), valid, model::WalkOrder::AllOrNothing,
+                                walkSettings(), interrupt)
+                        .valid())
+                    kept.insert(kept.end(), piece.points.begin() + 1, piece.points.end());
             }
-            return true;
+            P = std::move(kept);
+            path.success = false;
+            return false;
         }
 
         void MRRT::extend(Node *near, int transition, const Eigen::VectorXd &qrand, std::vector<Node *> &added,
@@ -481,8 +438,9 @@ namespace ompl_manip
                 const bool projectedPath = tp.projectPath(qc, goal, path);
                 if (!projectedPath)
                     ++stats.pathProjectionFailures;
-                const bool valid = path.points.size() >= 2 && validPrefix(tp, path);
-                if (!valid && path.points.size() >= 1)
+                bool collided = false;
+                const bool valid = path.points.size() >= 2 && validPrefix(tp, path, &collided);
+                if (collided)
                     ++stats.collisions;
                 if (path.points.size() < 2 || cs.distance(path.points.front(), path.points.back()) < 1e-9)
                 {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <stdexcept>
 
 namespace ompl_manip
 {
@@ -22,26 +23,32 @@ namespace ompl_manip
         {
             std::vector<LabelledConfiguration> out;
             const auto &cs = space_->configurationSpace();
-            step = std::max(step, 1e-6);
-            Eigen::VectorXd q(cs.nq());
+            if (!(step > 0.0) || !std::isfinite(step))
+                throw std::invalid_argument("ManipulationPath::densify: step " + std::to_string(step) +
+                                            " is not a positive number");
+            model::PathWalker walker(cs);
+            model::WalkSettings settings;
+            settings.step = step;
             for (std::size_t k = 0; k < segments_.size(); ++k)
             {
                 const auto &s = segments_[k];
-                std::vector<LabelledConfiguration> samples;
                 const int segment = static_cast<int>(k);
-                samples.push_back({s.points.front(), segment, s.transition});
-                for (std::size_t i = 1; i < s.points.size(); ++i)
-                {
-                    const double d = cs.distance(s.points[i - 1], s.points[i]);
-                    const int n = std::max(1, static_cast<int>(std::ceil(d / step)));
-                    for (int j = 1; j < n; ++j)
-                    {
-                        if (space_->interpolateAlong(s.transition, s.points.front(), s.points[i - 1], s.points[i],
-                                                     static_cast<double>(j) / n, q))
-                            samples.push_back({q, segment, s.transition});
-                    }
-                    samples.push_back({s.points[i], segment, s.transition});
-                }
+                std::vector<LabelledConfiguration> samples;
+                auto ws = space_->workspace();
+                auto &tp = space_->transitionProjector(*ws, s.transition);
+                tp.setLeafFrom(s.points.front());
+                // The one walker: samples at most `step` apart in configuration-space distance, on the
+                // segment's certified curve; a sample it cannot project ends the walk (an error here:
+                // the segment was certified when it was made).
+                const auto r = walker.walk(s.points, tp.pathProjector().curve(s.points), {}, model::WalkOrder::Prefix,
+                                           settings, {}, [&](std::size_t, double, const Eigen::VectorXd &q) {
+                                               samples.push_back({q, segment, s.transition});
+                                           });
+                if (!r.valid())
+                    throw std::runtime_error("ManipulationPath::densify: segment " + std::to_string(k) + " ('" + s.name +
+                                             "') cannot be densified at step " + std::to_string(step) + ": " +
+                                             model::walkEndName(r.end) + " after " + std::to_string(samples.size()) +
+                                             " samples");
                 if (s.reversed)
                     std::reverse(samples.begin(), samples.end());
                 // The first sample of a segment is the last of the previous one.
@@ -74,9 +81,13 @@ namespace ompl_manip
             {
                 space_->configuration(state) = c.q;
                 const auto &T = space_->graph().transition(c.transition);
-                state->as<graph::GraphStateSpace::StateType>()->graphState = T.state;
+                auto *gs = state->as<graph::GraphStateSpace::StateType>();
+                // The transition label makes interpolate() and the motion validator follow this
+                // segment's own transition and leaf (GraphStateSpace::motionTransition).
+                gs->transition = c.transition;
+                gs->leaf = -1;
                 if (space_->labelState(state) < 0)
-                    state->as<graph::GraphStateSpace::StateType>()->graphState = T.state;
+                    gs->graphState = T.state;
                 path.append(state);
             }
             si->freeState(state);
@@ -141,8 +152,10 @@ namespace ompl_manip
             const auto states = densify(step);
             for (std::size_t i = 0; i < states.size(); ++i)
             {
-                out << "    {\"transition\": \"" << escaped(space_->graph().transition(states[i].transition).name)
-                    << "\", \"segment\": " << states[i].segment << ", \"q\": ";
+                const auto &T = space_->graph().transition(states[i].transition);
+                out << "    {\"transition\": \"" << escaped(T.name) << "\", \"state\": \""
+                    << escaped(space_->graph().state(T.state).name) << "\", \"segment\": " << states[i].segment
+                    << ", \"q\": ";
                 writeVector(out, states[i].q);
                 out << "}" << (i + 1 < states.size() ? "," : "") << "\n";
             }

@@ -108,6 +108,47 @@ namespace ompl_manip
             return std::sqrt(s);
         }
 
+        bool PathProjector::checksJacobians()
+        {
+            if (checkJacobians_ < 0)
+                checkJacobians_ = settings_.lipschitz > 0.0 ? 0 : (solver_.constraints().lipschitzIsBound() ? 0 : 1);
+            return checkJacobians_ == 1;
+        }
+
+        double PathProjector::certifiedSigma(const Eigen::Ref<const Eigen::VectorXd> &a)
+        {
+            const double s = solver_.regularSigma(a);
+            if (s > 0.0 && checksJacobians())
+                Ja_ = solver_.sigmaJacobian();
+            return s;
+        }
+
+        bool PathProjector::insideBall(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                                       double sigmaA)
+        {
+            if (!(sigmaA > 0.0))
+                return false;
+            if (!(jacobianChangeBound(a, b) < sigmaA))  // NaN refuses
+                return false;
+            if (!checksJacobians())
+                return true;
+            solver_.jacobian(b, Jb_);
+            return (Jb_ - Ja_).norm() < sigmaA;
+        }
+
+        bool PathProjector::stepCertified(const Eigen::Ref<const Eigen::VectorXd> &a,
+                                          const Eigen::Ref<const Eigen::VectorXd> &b)
+        {
+            return insideBall(a, b, certifiedSigma(a));
+        }
+
+        double PathProjector::pointBudget(double d) const
+        {
+            const double n = settings_.maxPointsPerUnitLength * d;
+            return std::isfinite(n) ? std::min(n, static_cast<double>(settings_.maxPointsPerCall))
+                                    : static_cast<double>(settings_.maxPointsPerCall);
+        }
+
         bool PathProjector::projectPoint(Eigen::Ref<Eigen::VectorXd> q)
         {
             if (interrupted())
@@ -123,6 +164,14 @@ namespace ompl_manip
             return projectPoint(out);
         }
 
+        model::PathWalker::Curve PathProjector::curve(const std::vector<Eigen::VectorXd> &points)
+        {
+            const std::vector<Eigen::VectorXd> *P = &points;
+            return [this, P](std::size_t i, double t, Eigen::Ref<Eigen::VectorXd> out) {
+                return interpolate((*P)[i], (*P)[i + 1], t, out);
+            };
+        }
+
         bool PathProjector::project(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &qe,
                                     PathProjection &result)
         {
@@ -131,8 +180,13 @@ namespace ompl_manip
                 throw std::invalid_argument(std::string(name()) + " projector: configurations of size " +
                                             std::to_string(q0.size()) + " and " + std::to_string(qe.size()) +
                                             ", expected " + std::to_string(space_->nq()));
-            if (!solver_.isSatisfied(q0))
+            if (!q0.allFinite() || !solver_.isSatisfied(q0))
                 return false;
+            if (!qe.allFinite())
+            {
+                result.points.emplace_back(q0);
+                return false;
+            }
             if (solver_.constraints().empty())
             {
                 // Nothing to project onto: the straight path itself (bounds enforced at its end).
@@ -152,7 +206,10 @@ namespace ompl_manip
         {
             result.points.emplace_back(q0);
             const double d = space_->distance(q0, qe);
-            const int n = std::max(1, static_cast<int>(std::ceil(d / settings_.pointwiseStep)));
+            const double samples = std::ceil(d / settings_.pointwiseStep);
+            if (!(samples <= settings_.maxPointsPerCall))  // also refuses NaN
+                return false;
+            const int n = std::max(1, static_cast<int>(samples));
             Eigen::VectorXd q(space_->nq());
             for (int k = 1; k <= n; ++k)
             {
@@ -167,39 +224,58 @@ namespace ompl_manip
         bool ProgressiveProjector::doProject(const Eigen::Ref<const Eigen::VectorXd> &q0,
                                              const Eigen::Ref<const Eigen::VectorXd> &qeIn, PathProjection &result)
         {
-            const double K = lipschitzConstant();
             Eigen::VectorXd qe = qeIn;
+            result.points.push_back(q0);
             if (!solver_.isSatisfied(qe) && !projectPoint(qe))
-            {
-                result.points.emplace_back(q0);
                 return false;
-            }
-            const double maxPoints = settings_.maxPointsPerUnitLength * tangentDistance(q0, qe);
+            const double maxPoints = pointBudget(tangentDistance(q0, qe));
             Eigen::VectorXd current = q0, q(space_->nq());
-            result.points.push_back(current);
-            for (int depth = 0;; ++depth)
+            for (unsigned int depth = 0;; ++depth)
             {
                 if (interrupted())
                     return false;
                 const double d = tangentDistance(current, qe);
-                const double change = jacobianChangeBound(current, qe);
-                const double sigma = solver_.sigma(current);
-                if (change < sigma)
+                if (!std::isfinite(d))
+                    return false;
+                if (d == 0.0)
+                {
+                    // The motion only moves coordinates the constraints do not depend on.
+                    result.points.push_back(qe);
+                    return true;
+                }
+                const double sigma = certifiedSigma(current);
+                if (sigma > 0.0 && insideBall(current, qe, sigma))
                 {
                     result.points.push_back(qe);
                     return true;
                 }
-                if (depth > maxPoints)
+                if (depth > maxPoints)  // Alg. 2.1, line 3
                     return false;
-                // The step σ / K_eff along the direction to qe, K_eff = change / d (≤ K).
-                double lambda = d > 0.0 ? sigma * d / change : sigma / K;
+                if (!(sigma > 0.0))
+                {
+                    // Not a regular point. Where no row is active (every inequality inactive) the
+                    // straight path is its own projection: follow it in samples pointwiseStep apart.
+                    if (solver_.activeRows() != 0)
+                        return false;
+                    const double step = std::min(1.0, settings_.pointwiseStep / d);
+                    if (!interpolate(current, qe, step, q))
+                        return false;
+                    result.points.push_back(q);
+                    if (step >= 1.0)
+                        return true;
+                    current = q;
+                    continue;
+                }
+                // The step σ / K_eff along the direction to qe, K_eff = change / d (≤ K), never past qe.
+                const double change = jacobianChangeBound(current, qe);
+                double lambda = change > 0.0 ? std::min(d, sigma * d / change) : d;
                 for (;;)
                 {
-                    if (lambda < settings_.lambdaMin)
+                    if (!(lambda >= settings_.lambdaMin) || interrupted())
                         return false;
                     const bool projected = interpolate(current, qe, std::min(1.0, lambda / d), q);
                     lambda *= 0.5;
-                    if (projected && jacobianChangeBound(current, q) < sigma)
+                    if (projected && insideBall(current, q, sigma))
                         break;
                 }
                 result.points.push_back(q);
@@ -212,14 +288,14 @@ namespace ompl_manip
                                         const Eigen::Ref<const Eigen::VectorXd> &qe, PathProjection &result)
         {
             const double K = lipschitzConstant();
-            const double maxPoints = std::max(2.0, settings_.maxPointsPerUnitLength * tangentDistance(q0, qe));
+            const double maxPoints = std::max(2.0, pointBudget(tangentDistance(q0, qe)));
             std::vector<Eigen::VectorXd> &Q = result.points;
             std::vector<double> sigma;
             std::vector<bool> satisfied;
             Q.emplace_back(q0);
             Q.emplace_back(qe);
-            sigma.push_back(solver_.sigma(q0));
-            sigma.push_back(solver_.sigma(qe));
+            sigma.push_back(solver_.regularSigma(q0));
+            sigma.push_back(solver_.regularSigma(qe));
             satisfied.push_back(true);
             satisfied.push_back(solver_.isSatisfied(qe));
             bool endKept = true;  // the last IP is (the projection of) qe
@@ -244,7 +320,7 @@ namespace ompl_manip
                         ++projections_;
                         const auto status = solver_.solve(Q[k]);
                         satisfied[k] = status == constraints::SolverStatus::Success || solver_.isSatisfied(Q[k]);
-                        sigma[k] = solver_.sigma(Q[k]);
+                        sigma[k] = solver_.regularSigma(Q[k]);
                         repeat = true;
                     }
                 solver_.settings().maxIterations = savedIterations;
@@ -252,22 +328,27 @@ namespace ompl_manip
                 bool inserted = false;
                 for (std::size_t k = 0; k + 1 < Q.size(); ++k)
                 {
-                    if (sigma[k] < K * settings_.lambdaMin)
+                    if (!(sigma[k] >= K * settings_.lambdaMin))
                     {
-                        // Too close to a singularity: keep the validated prefix only.
+                        // Too close to a singularity (or rank-deficient): keep the validated prefix only.
                         Q.resize(k + 1);
                         sigma.resize(k + 1);
                         satisfied.resize(k + 1);
                         endKept = false;
                         break;
                     }
+                    // One IP inside the other's continuity ball (the larger ball decides).
                     const double change = jacobianChangeBound(Q[k], Q[k + 1]);
-                    if (sigma[k] + sigma[k + 1] <= change)  // open balls: touching is not covering
+                    const double radius = std::max(sigma[k], sigma[k + 1]);
+                    if (!(change < radius))
                     {
-                        space_->interpolate(Q[k], Q[k + 1], std::min(1.0, sigma[k] / change), q);
-                        Q.insert(Q.begin() + k + 1, q);
-                        sigma.insert(sigma.begin() + k + 1, solver_.sigma(q));
-                        satisfied.insert(satisfied.begin() + k + 1, solver_.isSatisfied(q));
+                        // A new IP inside the larger ball, on the straight segment between the two.
+                        const double f = std::isfinite(change) && change > 0.0 ? 0.9 * radius / change : 0.5;
+                        const double t = sigma[k] >= sigma[k + 1] ? std::min(0.5, f) : std::max(0.5, 1.0 - f);
+                        space_->interpolate(Q[k], Q[k + 1], t, q);
+                        Q.insert(Q.begin() + static_cast<std::ptrdiff_t>(k) + 1, q);
+                        sigma.insert(sigma.begin() + static_cast<std::ptrdiff_t>(k) + 1, solver_.regularSigma(q));
+                        satisfied.insert(satisfied.begin() + static_cast<std::ptrdiff_t>(k) + 1, solver_.isSatisfied(q));
                         repeat = inserted = true;
                         if (Q.size() > maxPoints)
                         {
@@ -286,11 +367,18 @@ namespace ompl_manip
                 else if (repeat && ++sweepsWithoutInsertion > settings_.reductionIterations)
                     break;  // local minimum of the error: give up
             }
-            // Keep the prefix of satisfied IPs whose continuity balls overlap.
+            // Keep the prefix of satisfied IPs whose steps are certified (one IP inside the other's ball,
+            // the a-posteriori Jacobian check where a constant is estimated).
             std::size_t valid = 1;
-            while (valid < Q.size() && satisfied[valid] &&
-                   sigma[valid - 1] + sigma[valid] > jacobianChangeBound(Q[valid - 1], Q[valid]))
+            while (valid < Q.size() && satisfied[valid])
+            {
+                const bool forward = sigma[valid - 1] >= sigma[valid];
+                const auto &a = forward ? Q[valid - 1] : Q[valid];
+                const auto &b = forward ? Q[valid] : Q[valid - 1];
+                if (!stepCertified(a, b))
+                    break;
                 ++valid;
+            }
             const bool complete = endKept && valid == Q.size();
             Q.resize(valid);
             return complete;
@@ -319,7 +407,7 @@ namespace ompl_manip
                 out.push_back(b);
                 return true;
             }
-            if (depth > settings_.hermiteMaxDepth)
+            if (!(depth <= settings_.hermiteMaxDepth) || out.size() >= settings_.maxPointsPerCall || interrupted())
                 return false;
             // Middle of the cubic Hermite curve a → b with end tangents ta, tb (in the tangent space at a).
             Eigen::VectorXd ab(space_->nv());

@@ -123,44 +123,59 @@ namespace ompl_manip
         void FoliatedStateSpace::interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                                              ompl::base::State *state) const
         {
-            auto *s = state->as<StateType>();
-            const auto *f = from->as<StateType>();
-            s->graphState = f->graphState;
-            s->leaf = f->leaf;
-            auto out = configuration(state);
+            if (t <= 0.0)
+            {
+                copyState(state, from);
+                return;
+            }
+            if (t >= 1.0)
+            {
+                copyState(state, to);
+                return;
+            }
+            // Copies: `state` may be `from` or `to` (OMPL allows overlapping arguments).
+            const Eigen::VectorXd qf = configuration(from), qt = configuration(to);
+            const int graphState = from->as<StateType>()->graphState, leaf = from->as<StateType>()->leaf;
             projection::PathProjection path;
-            projectPath(configuration(from), configuration(to), path);
+            const bool reached = projectPath(qf, qt, path) && space_->distance(path.points.back(), qt) < 1e-6;
+            auto out = configuration(state);
             if (path.points.empty())
+                out = qf;  // `from` is off the leaf: no motion
+            else
             {
-                // `from` is off the leaf: nothing to follow; fall back to the projected straight point.
-                space_->interpolate(configuration(from), configuration(to), t, out);
-                project(out);
+                auto p = projectors_->acquire();
+                pointOnMotion(path.points, p->curve(path.points), reached, qf, qt, t, out);
+            }
+            auto *s = state->as<StateType>();
+            s->graphState = graphState;
+            s->leaf = leaf;
+            s->transition = -1;
+        }
+
+        void FoliatedStateSpace::pointOnMotion(const std::vector<Eigen::VectorXd> &P, const model::PathWalker::Curve &curve,
+                                               bool reached, const Eigen::Ref<const Eigen::VectorXd> &from,
+                                               const Eigen::Ref<const Eigen::VectorXd> &to, double t,
+                                               Eigen::Ref<Eigen::VectorXd> out) const
+        {
+            model::PathWalker walker(*space_);
+            if (reached)
+            {
+                // On the certified path to `to`, at fraction t of its length (along the IP chords).
+                if (!walker.pointAt(P, curve, t, out))
+                    out = from;
                 return;
             }
-            // Arc-length parameter along the chain of IPs (of the validated prefix on failure).
-            const auto &P = path.points;
-            double total = 0.0;
-            for (std::size_t i = 1; i < P.size(); ++i)
-                total += space_->distance(P[i - 1], P[i]);
-            if (P.size() == 1 || total <= 0.0 || t <= 0.0)
-            {
-                out = P.front();
-                return;
-            }
-            double target = std::min(t, 1.0) * total, acc = 0.0;
-            for (std::size_t i = 1; i < P.size(); ++i)
-            {
-                const double d = space_->distance(P[i - 1], P[i]);
-                if (acc + d >= target || i + 1 == P.size())
-                {
-                    const double local = d > 0.0 ? std::min(1.0, (target - acc) / d) : 1.0;
-                    if (!interpolateSegment(P[i - 1], P[i], local, out))
-                        out = P[i - 1];
-                    return;
-                }
-                acc += d;
-            }
-            out = P.back();
+            // The motion stops short of `to` (the projection refused the rest, or `to` is off the leaf):
+            // move by the absolute length t · d(from, to) along what was certified, and stay at `from`
+            // unless that brings the state at least half that length closer to `to`. A planner that
+            // steps "toward" an unreachable target (RRTConnect's connect loop, which does not poll its
+            // termination condition) therefore makes steps of at least a fixed length or none at all:
+            // it stops after finitely many, and the rule depends on the arguments only.
+            const double D = space_->distance(from, to), total = walker.chordLength(P);
+            const double step = t * D;
+            if (!(total > 0.0) || !(step > 0.0) || !walker.pointAt(P, curve, std::min(1.0, step / total), out) ||
+                !(space_->distance(out, to) <= D - 0.5 * std::min(step, total)))
+                out = from;
         }
 
         void FoliatedStateSpace::copyState(ompl::base::State *destination, const ompl::base::State *source) const
@@ -168,6 +183,7 @@ namespace ompl_manip
             ConfigurationStateSpace::copyState(destination, source);
             destination->as<StateType>()->graphState = source->as<StateType>()->graphState;
             destination->as<StateType>()->leaf = source->as<StateType>()->leaf;
+            destination->as<StateType>()->transition = source->as<StateType>()->transition;
         }
 
         bool FoliatedStateSpace::equalStates(const ompl::base::State *a, const ompl::base::State *b) const
@@ -199,7 +215,8 @@ namespace ompl_manip
         void FoliatedStateSpace::printState(const ompl::base::State *state, std::ostream &out) const
         {
             out << "Foliated state [" << configuration(state).transpose() << "] graph state "
-                << state->as<StateType>()->graphState << " leaf " << state->as<StateType>()->leaf << std::endl;
+                << state->as<StateType>()->graphState << " leaf " << state->as<StateType>()->leaf << " transition "
+                << state->as<StateType>()->transition << std::endl;
         }
 
         void FoliatedStateSpace::printSettings(std::ostream &out) const
@@ -211,7 +228,7 @@ namespace ompl_manip
 
         unsigned int FoliatedStateSpace::getSerializationLength() const
         {
-            return ConfigurationStateSpace::getSerializationLength() + 2 * sizeof(int);
+            return ConfigurationStateSpace::getSerializationLength() + 3 * sizeof(int);
         }
 
         void FoliatedStateSpace::serialize(void *serialization, const ompl::base::State *state) const
@@ -220,6 +237,7 @@ namespace ompl_manip
             auto *bytes = static_cast<char *>(serialization) + sizeof(double) * space_->nq();
             std::memcpy(bytes, &state->as<StateType>()->graphState, sizeof(int));
             std::memcpy(bytes + sizeof(int), &state->as<StateType>()->leaf, sizeof(int));
+            std::memcpy(bytes + 2 * sizeof(int), &state->as<StateType>()->transition, sizeof(int));
         }
 
         void FoliatedStateSpace::deserialize(ompl::base::State *state, const void *serialization) const
@@ -228,6 +246,7 @@ namespace ompl_manip
             const auto *bytes = static_cast<const char *>(serialization) + sizeof(double) * space_->nq();
             std::memcpy(&state->as<StateType>()->graphState, bytes, sizeof(int));
             std::memcpy(&state->as<StateType>()->leaf, bytes + sizeof(int), sizeof(int));
+            std::memcpy(&state->as<StateType>()->transition, bytes + 2 * sizeof(int), sizeof(int));
         }
 
         void FoliatedStateSpace::installMotionValidator(const ompl::base::SpaceInformationPtr &si)
@@ -236,6 +255,43 @@ namespace ompl_manip
                 throw ompl::Exception("FoliatedStateSpace::installMotionValidator: the space information's state space is not a "
                                       "FoliatedStateSpace");
             si->setMotionValidator(std::make_shared<FoliatedMotionValidator>(si));
+        }
+
+        bool FoliatedStateSpace::walkMotion(ompl::base::SpaceInformation *si, const std::vector<Eigen::VectorXd> &P,
+                                            bool reached, const ompl::base::State *s1, ompl::base::State *lastValid,
+                                            double *fraction,
+                                            const std::function<model::PathWalker::Curve(const std::vector<Eigen::VectorXd> &)>
+                                                &makeCurve,
+                                            const std::function<void(ompl::base::State *)> &label) const
+        {
+            // The one walker (model::PathWalker): samples at most the validity-checking resolution apart
+            // in configuration-space distance, each checked in order; the longest valid prefix.
+            model::PathWalker walker(*space_);
+            model::WalkSettings settings;
+            settings.step = si->getStateValidityCheckingResolution() * getMaximumExtent();
+            ompl::base::State *scratch = allocState();
+            copyState(scratch, s1);
+            auto q = configuration(scratch);
+            const auto curve = makeCurve(P);
+            const auto r = walker.walk(
+                P, curve,
+                [&](const Eigen::Ref<const Eigen::VectorXd> &c) {
+                    q = c;
+                    return si->isValid(scratch);
+                },
+                model::WalkOrder::Prefix, settings);
+            freeState(scratch);
+            const bool ok = r.valid() && reached;
+            if (lastValid)
+            {
+                copyState(lastValid, s1);
+                configuration(lastValid) = r.lastValid;
+                if (label)
+                    label(lastValid);
+            }
+            if (fraction)
+                *fraction = ok ? 1.0 : walker.parameterOf(P, r.segment, r.t) * (r.length > 0.0 ? 1.0 : 0.0);
+            return ok;
         }
 
         // ------------------------------------------------------------------ sampler
@@ -291,46 +347,20 @@ namespace ompl_manip
         bool FoliatedMotionValidator::walk(const ompl::base::State *s1, const ompl::base::State *s2,
                                            ompl::base::State *lastValid, double *fraction) const
         {
-            projection::PathProjection path;
-            const bool reached = space_->projectPath(space_->configuration(s1), space_->configuration(s2), path);
-            const auto &P = path.points;
-            const double resolution = si_->getStateValidityCheckingResolution() * space_->getMaximumExtent();
-            ompl::base::State *scratch = space_->allocState();
-            space_->copyState(scratch, s1);
-            auto q = space_->configuration(scratch);
-            double total = 0.0;
-            for (std::size_t i = 1; i < P.size(); ++i)
-                total += space_->configurationSpace().distance(P[i - 1], P[i]);
-            double acc = 0.0, lastGood = 0.0;
-            bool valid = !P.empty();
-            for (std::size_t i = 1; valid && i < P.size(); ++i)
-            {
-                const double d = space_->configurationSpace().distance(P[i - 1], P[i]);
-                const int steps = std::max(1, static_cast<int>(std::ceil(d / resolution)));
-                for (int k = 1; k <= steps; ++k)
-                {
-                    const double t = static_cast<double>(k) / steps;
-                    if (!space_->interpolateSegment(P[i - 1], P[i], t, q) || !si_->isValid(scratch))
-                    {
-                        valid = false;
-                        break;
-                    }
-                    lastGood = acc + t * d;
-                    if (lastValid)
-                        space_->copyState(lastValid, scratch);
-                }
-                acc += d;
-            }
-            space_->freeState(scratch);
-            // A motion is valid only if the projection reached s2 itself (not another point of the leaf).
-            const bool ok = valid && reached &&
-                            space_->configurationSpace().distance(P.back(), space_->configuration(s2)) < 1e-6;
             if (fraction)
-            {
-                const double straight = space_->distance(s1, s2);
-                *fraction = ok ? 1.0 : (total > 0.0 && straight > 0.0 ? std::min(1.0, lastGood / total) : 0.0);
-            }
-            return ok;
+                *fraction = 0.0;
+            const auto q2 = space_->configuration(s2);
+            projection::PathProjection path;
+            const bool reached = space_->projectPath(space_->configuration(s1), q2, path) &&
+                                 space_->configurationSpace().distance(path.points.back(), q2) < 1e-6;
+            if (path.points.empty())
+                return false;
+            return space_->walkMotion(si_, path.points, reached, s1, lastValid, fraction,
+                                      [this](const std::vector<Eigen::VectorXd> &P) {
+                                          return [this, &P](std::size_t i, double t, Eigen::Ref<Eigen::VectorXd> out) {
+                                              return space_->interpolateSegment(P[i], P[i + 1], t, out);
+                                          };
+                                      });
         }
 
         bool FoliatedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const

@@ -121,6 +121,11 @@ namespace ompl_manip
         protected:
             /** \brief The largest Appendix-A bound over the pairs, times the log-Jacobian factor. */
             double analyticLipschitzConstant() const override;
+            /** \brief The factor on the log term is a heuristic: not a proven bound. */
+            bool analyticLipschitzIsBound() const override
+            {
+                return false;
+            }
 
         private:
             std::vector<ContactPolygon> objects_, supports_;

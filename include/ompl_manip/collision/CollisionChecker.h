@@ -3,11 +3,13 @@
 #define OMPL_MANIP_COLLISION_COLLISION_CHECKER_
 
 #include "ompl_manip/collision/CollisionScene.h"
+#include "ompl_manip/model/PathWalker.h"
 
 #include <fcl/narrowphase/collision_request.h>
 #include <fcl/narrowphase/collision_result.h>
 
 #include <string>
+#include <vector>
 
 namespace ompl_manip
 {
@@ -62,6 +64,7 @@ namespace ompl_manip
             fcl::CollisionRequestd request_;
             fcl::CollisionResultd result_;
             Eigen::VectorXd q_;
+            std::vector<Eigen::VectorXd> ends_;  // isPathValid: the two ends, for the walker
             std::size_t narrowPhaseTests_{0};
         };
     }  // namespace collision

@@ -171,6 +171,9 @@ namespace ompl_manip
 
             /** \brief Lipschitz constant of the stacked Jacobian: √(Σ Kᵢ²) (negative if one is unknown). */
             double lipschitzConstant() const;
+            /** \brief Whether every function's constant is a proven bound of its error's Jacobian
+                (DifferentiableFunction::lipschitzIsBound); true for an empty set. */
+            bool lipschitzIsBound() const;
 
             /** \brief Per velocity coordinate (nv), whether some constraint depends on it
                 (DifferentiableFunction::velocityDependency); all true for an empty set. */

@@ -106,7 +106,23 @@ namespace ompl_manip
             {
                 return userLipschitz_ >= 0.0 ? userLipschitz_ : analyticLipschitzConstant();  // 0 is a valid value
             }
-            void setLipschitzConstant(double K);
+            /** \brief Set K. `proven`: the value is a bound (the caller's guarantee); false marks an
+                estimate, which the continuous projectors then only use together with their
+                a-posteriori Jacobian check (PathProjector). */
+            void setLipschitzConstant(double K, bool proven = true);
+            /** \brief Whether lipschitzConstant() is a proven bound of the Jacobian the solver uses, i.e.
+                of the Jacobian of the error: for a value in a vector space (or SO(2)) the error's
+                Jacobian is the function's; for SO(3)/SE(3) values the error is a logarithm and its
+                Jacobian D(e)·J_f, whose change the function's own bound of J_f does not bound. */
+            bool lipschitzIsBound() const
+            {
+                if (userLipschitz_ >= 0.0)
+                    return userLipschitzProven_;
+                return analyticLipschitzConstant() >= 0.0 && analyticLipschitzIsBound() && hasFlatError();
+            }
+            /** \brief The output space is a product of vector spaces and SO(2) (whose log has a constant
+                derivative): the error's Jacobian is the function's own. */
+            bool hasFlatError() const;
 
             /** \brief Mark (set to true) in `mask` (size nv) the velocity coordinates the value and the
                 Jacobian may depend on. The default marks all of them; functions of a few joints mark
@@ -125,11 +141,17 @@ namespace ompl_manip
             {
                 return -1.0;
             }
+            /** \brief Whether analyticLipschitzConstant() is a proof (true) or a heuristic (false). */
+            virtual bool analyticLipschitzIsBound() const
+            {
+                return true;
+            }
         private:
             std::string name_;
             int nq_, nv_;
             model::ConfigurationSpace outputSpace_;
             double userLipschitz_{-1.0};
+            bool userLipschitzProven_{true};
         };
 
         /** \brief Sampled estimate of the Jacobian's Lipschitz constant: the largest

@@ -140,6 +140,7 @@ namespace ompl_manip
         protected:
             /** \brief √(Σ Kᵢ²), unknown if one is unknown. */
             double analyticLipschitzConstant() const override;
+            bool analyticLipschitzIsBound() const override;
 
         private:
             std::vector<DifferentiableFunctionConstPtr> functions_;

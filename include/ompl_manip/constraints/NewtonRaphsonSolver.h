@@ -19,6 +19,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include <cmath>
 #include <limits>
 
 namespace ompl_manip
@@ -111,6 +112,27 @@ namespace ompl_manip
             {
                 return rank_;
             }
+            /** \brief Rows of that Jacobian that are not exactly zero (computed with sigma): inactive
+                inequalities and the in-polygon rows of a placement are exactly zero. */
+            int activeRows() const
+            {
+                return activeRows_;
+            }
+            /** \brief σ_r at q if the Jacobian there has full rank over its active rows (rank = active
+                rows > 0, the hypothesis of Lemma 2.1 with r = the number of active rows), else 0: a
+                rank-deficient point carries no continuity certificate. */
+            double regularSigma(const Eigen::Ref<const Eigen::VectorXd> &q)
+            {
+                const double s = sigma(q);
+                return rank_ > 0 && rank_ == activeRows_ && std::isfinite(s) ? s : 0.0;
+            }
+            /** \brief The stacked Jacobian of every level at the q of the last sigma() call. */
+            const Eigen::MatrixXd &sigmaJacobian() const
+            {
+                return stacked_;
+            }
+            /** \brief The stacked Jacobian of every level's error at q (rows() × nv). */
+            void jacobian(const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::MatrixXd &J);
 
             /** \brief ‖e‖ ≤ ε at every level. */
             bool isSatisfied(const Eigen::Ref<const Eigen::VectorXd> &q);
@@ -158,6 +180,7 @@ namespace ompl_manip
             unsigned int iterations_{0};
             double errorNorm_{0.0};
             int rank_{0};
+            int activeRows_{0};
             double lipschitz_{-2.0};  // -2: not computed yet
         };
     }  // namespace constraints

@@ -29,6 +29,7 @@ namespace ompl_manip
         {
         public:
             using StateType = spaces::FoliatedStateSpace::StateType;
+            struct Workspace;
 
             /** \brief The graph is validated here (std::invalid_argument on error). */
             GraphStateSpace(ConstraintGraphConstPtr graph,
@@ -55,6 +56,22 @@ namespace ompl_manip
                 continuity (origin, T.state, same leaf), preferring those that end in s2's graph state;
                 -1 if none. Chains are skipped (their sub-transitions are tried). */
             int admittingTransition(const ompl::base::State *s1, const ompl::base::State *s2) const;
+
+            /** \brief The transition a motion s1 → s2 follows: the transition label of s2, else of s1,
+                if it admits the pair (both in its state, on one leaf), else admittingTransition(s1, s2).
+                Interpolation and the motion validator both use it: a segment of a manipulation path is
+                interpolated along its own transition and leaf. */
+            int motionTransition(const ompl::base::State *s1, const ompl::base::State *s2) const;
+            /** \brief Both configurations lie in the transition's state on one of its leaves. */
+            bool admits(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
+                        const Eigen::Ref<const Eigen::VectorXd> &q2, Workspace &ws) const;
+            /** \brief The certified projected path of the motion q1 → q2 along a transition (IPs from q1 to
+                q2): the projection of the straight path from q1, or the reverse of the one from q2 if
+                only that one is certified. Returns whether it reaches q2 (else the forward prefix). The
+                transition's projector in ws keeps the leaf of q1. */
+            bool motionPath(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
+                            const Eigen::Ref<const Eigen::VectorXd> &q2, Workspace &ws,
+                            projection::PathProjection &path) const;
 
             /** \brief Continuous projection of the straight path s1 → s2 along a transition (leaf from s1). */
             bool projectAlong(int transition, const Eigen::Ref<const Eigen::VectorXd> &from,
@@ -86,10 +103,6 @@ namespace ompl_manip
                 std::vector<std::unique_ptr<TransitionProjector>> transitions;
                 std::vector<std::unique_ptr<constraints::NewtonRaphsonSolver>> states;
                 constraints::FunctionWorkspace functions;
-                /** interpolate(): the last target and how many consecutive calls aimed at it (a guard
-                    against OMPL's RRTConnect connecting without end, see interpolate()). */
-                Eigen::VectorXd interpolationTarget;
-                unsigned int interpolationSteps{0};
             };
             using WorkspacePool = util::WorkspacePool<Workspace>;
             /** \brief A workspace of the pool (released when the handle goes out of scope). */

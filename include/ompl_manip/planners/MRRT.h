@@ -40,7 +40,7 @@ namespace ompl_manip
             std::size_t attempts{0};                ///< extensions along it
             std::size_t projectionFailures{0};      ///< the target projection failed (or no crossing leaf)
             std::size_t pathProjectionFailures{0};  ///< the path projection stopped before the target
-            std::size_t collisions{0};              ///< the projected path collided (prefix kept)
+            std::size_t collisions{0};              ///< a sample of the projected path was in collision (prefix kept)
             std::size_t successes{0};               ///< reached the target collision-free
             std::size_t connections{0};             ///< successful connections (Alg. 3.3) along it
             double extensionTime{0.0};              ///< seconds spent extending along it
@@ -194,7 +194,9 @@ namespace ompl_manip
             bool connectDirected(Node *a, Node *b);
             /** \brief Truncate path (of transition projector tp) to its collision-free prefix. Returns true
                 when the whole path is valid. */
-            bool validPrefix(graph::TransitionProjector &tp, projection::PathProjection &path);
+            bool validPrefix(graph::TransitionProjector &tp, projection::PathProjection &path, bool *collided = nullptr);
+            /** \brief The walker's settings: the validity-checking resolution as configuration-space step. */
+            model::WalkSettings walkSettings() const;
             /** \brief Whether the whole path is collision-free (connections: all or nothing). */
             bool pathValid(graph::TransitionProjector &tp, const projection::PathProjection &path);
             bool isValid(const Eigen::Ref<const Eigen::VectorXd> &q);

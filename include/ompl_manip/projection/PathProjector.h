@@ -9,6 +9,30 @@
  * continuous constrained path. On success p_n = qe (or its projection); on
  * failure the IPs are the longest validated prefix, starting at q0.
  *
+ * What the certificate rests on. A step a → b between consecutive IPs is
+ * certified when (i) a is a regular point: the stacked Jacobian J(a) has full
+ * rank over its active rows (NewtonRaphsonSolver::regularSigma; a
+ * rank-deficient or singular point certifies nothing), and (ii) b lies in the
+ * open continuity ball of a: jacobianChangeBound(a, b) < σ_r(a), where the
+ * bound uses each constraint's Lipschitz constant K. When every constant is a
+ * proven bound of the error's Jacobian (ConstraintSet::lipschitzIsBound), (ii)
+ * is Lemma 2.1's hypothesis on the whole segment. When some constant is only
+ * an estimate (a stock ompl::base::Constraint, a sampled K, a heuristic factor,
+ * an SO(3)/SE(3)-valued error whose log Jacobian the function's bound does not
+ * cover), the step must in addition pass an a-posteriori check with the
+ * solver's own Jacobians at both ends, ‖J(b) − J(a)‖_F < σ_r(a) (Lemma 2.2's
+ * condition measured at b); a step that fails it is halved (Progressive) or
+ * subdivided (Global). What is then guaranteed: the rank condition holds at
+ * every IP and between the Jacobians of consecutive IPs; inside a step it rests
+ * on the estimated K. Where no row is active at a (all inequalities inactive),
+ * the straight path is followed in samples pointwiseStep apart, each its own
+ * projection.
+ *
+ * Bounded work: every call stops after at most ProjectorSettings::maxPointsPerCall
+ * IPs (and N_max per unit length), λ is halved at most log2(λ / λ_min) times,
+ * non-finite input is refused, and the interrupt is polled before every point
+ * projection.
+ *
  * A projector owns a NewtonRaphsonSolver (the constraints and their leaf,
  * i.e. right-hand sides) and scratch memory: one projector per thread.
  */
@@ -16,6 +40,7 @@
 #define OMPL_MANIP_PROJECTION_PATH_PROJECTOR_
 
 #include "ompl_manip/constraints/NewtonRaphsonSolver.h"
+#include "ompl_manip/model/PathWalker.h"
 
 #include <ompl/util/ClassForward.h>
 
@@ -40,6 +65,8 @@ namespace ompl_manip
             double pointwiseStep{0.05};  ///< Pointwise: discretisation step (configuration-space distance)
             double hermiteStep{0.01};    ///< RHP: stop subdividing when the Hermite curve is this close (β)
             double hermiteMaxDepth{20};  ///< RHP: recursion depth limit
+            /** Hard cap on the IPs of one call (and Pointwise samples), whatever the path's length. */
+            unsigned int maxPointsPerCall{10000};
         };
 
         /** \brief Result of a path projection. */
@@ -96,6 +123,10 @@ namespace ompl_manip
             bool interpolate(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
                              double t, Eigen::Ref<Eigen::VectorXd> out);
 
+            /** \brief The curve through the IPs `points` (interpolate() between consecutive ones), for
+                model::PathWalker. `points` must outlive the curve. */
+            model::PathWalker::Curve curve(const std::vector<Eigen::VectorXd> &points);
+
             /** \brief K used for the continuity radius σ_r / K. */
             double lipschitzConstant();
             /** \brief σ_r at q (smallest non-zero singular value of the constraint Jacobian). */
@@ -103,6 +134,11 @@ namespace ompl_manip
             {
                 return solver_.sigma(q);
             }
+            /** \brief Whether the step a → b is certified (see the file comment): a regular, b inside the
+                continuity ball of a, and, for estimated constants, the a-posteriori Jacobian check. */
+            bool stepCertified(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b);
+            /** \brief Whether the certificate needs the a-posteriori Jacobian check (some K is not proven). */
+            bool checksJacobians();
 
             constraints::NewtonRaphsonSolver &solver()
             {
@@ -156,6 +192,13 @@ namespace ompl_manip
                 With a user-given Lipschitz constant, it is that constant times tangentDistance. */
             double jacobianChangeBound(const Eigen::Ref<const Eigen::VectorXd> &q0,
                                        const Eigen::Ref<const Eigen::VectorXd> &q1);
+            /** \brief σ_r at a regular point a (0 elsewhere), keeping J(a) for the a-posteriori check. */
+            double certifiedSigma(const Eigen::Ref<const Eigen::VectorXd> &a);
+            /** \brief Step a → b inside the ball of radius sigmaA = certifiedSigma(a) (called right after it). */
+            bool insideBall(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                            double sigmaA);
+            /** \brief The IP budget of a path of (tangent) length d: N_max · d, at most maxPointsPerCall. */
+            double pointBudget(double d) const;
 
             std::shared_ptr<const model::ConfigurationSpace> space_;
             ProjectorSettings settings_;
@@ -168,6 +211,8 @@ namespace ompl_manip
             std::vector<std::pair<double, Eigen::VectorXd>> blocks_;
             std::size_t projections_{0};
             std::function<bool()> interrupt_;
+            Eigen::MatrixXd Ja_, Jb_;  // a-posteriori check: J at the centre of the ball, at the candidate
+            int checkJacobians_{-1};  // -1: not decided yet
         };
 
         /** \brief Discretise at settings().pointwiseStep and project each sample: the baseline that jumps
@@ -207,7 +252,12 @@ namespace ompl_manip
         };
 
         /** \brief Global projection (Alg. 2.2): all IPs move together toward the manifold by Newton
-            iterations; IPs are inserted where consecutive continuity balls do not overlap. */
+            iterations; IPs are inserted where consecutive IPs do not lie in one continuity ball.
+            Alg. 2.2 only asks the balls of consecutive IPs to overlap: that keeps one Newton iteration
+            continuous on the segment but lets the converged projection switch branches between
+            them (a hyperbola's two branches, say). Here the final IPs must satisfy Progressive's
+            condition, one IP inside the ball of the other (stepCertified), which is what Lemma 2.1
+            certifies. */
         class GlobalProjector : public PathProjector
         {
         public:

@@ -25,6 +25,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include <atomic>
+#include <functional>
 
 namespace ompl_manip
 {
@@ -40,6 +41,11 @@ namespace ompl_manip
             public:
                 int graphState{-1};  ///< constraint-graph state (Manipulation-RRT), -1 if none
                 int leaf{-1};        ///< leaf index (Manipulation-RRT), -1 if none
+                /** The transition of the constraint graph whose motion produced this state (a state of
+                    a manipulation path, or one that interpolate() made), -1 if none. It says which
+                    transition and leaf interpolation from or to this state follows
+                    (graph::GraphStateSpace); not part of equalStates. */
+                int transition{-1};
             };
 
             FoliatedStateSpace(ConfigurationSpaceConstPtr space, constraints::ConstraintSet constraints,
@@ -98,6 +104,21 @@ namespace ompl_manip
             unsigned int getSerializationLength() const override;
             void serialize(void *serialization, const ompl::base::State *state) const override;
             void deserialize(ompl::base::State *state, const void *serialization) const override;
+
+            /** \brief The point at t of a motion from → to whose projected path is P (from P.front()):
+                on the path at fraction t of its length if it reached `to`; otherwise by the length
+                t · d(from, to) along P, or `from` itself unless that brings it at least half that length
+                closer to `to` (see the implementation: what keeps RRTConnect's connect loop finite). */
+            void pointOnMotion(const std::vector<Eigen::VectorXd> &P, const model::PathWalker::Curve &curve, bool reached,
+                               const Eigen::Ref<const Eigen::VectorXd> &from, const Eigen::Ref<const Eigen::VectorXd> &to,
+                               double t, Eigen::Ref<Eigen::VectorXd> out) const;
+            /** \brief Walk the projected path P of a motion from s1 for validity (model::PathWalker, the
+                validity-checking resolution as configuration-space step); the last valid state (labelled
+                by `label` if given) and its fraction of the motion. True iff reached and all valid. */
+            bool walkMotion(ompl::base::SpaceInformation *si, const std::vector<Eigen::VectorXd> &P, bool reached,
+                            const ompl::base::State *s1, ompl::base::State *lastValid, double *fraction,
+                            const std::function<model::PathWalker::Curve(const std::vector<Eigen::VectorXd> &)> &makeCurve,
+                            const std::function<void(ompl::base::State *)> &label = {}) const;
 
             /** \brief Install the FoliatedMotionValidator on si (call before si->setup()). */
             static void installMotionValidator(const ompl::base::SpaceInformationPtr &si);

@@ -1,0 +1,136 @@
+/* ompl_manip — the one path walker: checks a path of the configuration space for validity
+ * at a configuration-space step, whatever the path is made of.
+ *
+ * A path is a chain of points P_0 … P_n (interpolation points) and, between
+ * consecutive points, a curve c_i(t), t ∈ [0, 1], c_i(0) = P_i, c_i(1) = P_{i+1}
+ * (the straight geodesic for a plain motion, the projection of the straight
+ * segment onto a constraint leaf for a constrained one). The walker samples
+ * each curve so that CONSECUTIVE SAMPLES ARE AT MOST `step` APART in
+ * configuration-space distance — it measures the distance between the
+ * samples it evaluates, not only their parameters: where a curve moves
+ * faster than its chord, the parameter step is halved until the spacing holds
+ * (at most maxHalvings times per sample; past that the curve jumps and the
+ * walk stops there) — and calls a validity predicate on each sample.
+ *
+ * Orders:
+ *  - Prefix: samples in path order, each checked as soon as it is evaluated;
+ *    stops at the first invalid one: the result is the longest valid prefix.
+ *  - AllOrNothing: the same, for callers that only want the verdict.
+ *  - Bisection: every sample is evaluated in path order first (spacing
+ *    enforced), then checked in van der Corput order (the middle first, then
+ *    the quarters, …) so that a collision in the middle of a long motion is
+ *    found early; all or nothing.
+ * A sample the curve cannot evaluate (a projection that fails), a gap, a
+ * non-finite configuration, the interrupt or the sample budget ends the walk:
+ * nothing is ever skipped.
+ *
+ * The walker owns scratch memory only (reused from call to call): one per
+ * thread. It knows no constraints and no collision: the projection and
+ * collision layers give it their curves and predicates.
+ */
+#ifndef OMPL_MANIP_MODEL_PATH_WALKER_
+#define OMPL_MANIP_MODEL_PATH_WALKER_
+
+#include "ompl_manip/model/ConfigurationSpace.h"
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace ompl_manip
+{
+    namespace model
+    {
+        enum class WalkOrder
+        {
+            Prefix,
+            AllOrNothing,
+            Bisection
+        };
+
+        /** \brief Why a walk ended. */
+        enum class WalkEnd
+        {
+            Complete,     ///< every sample valid, the last point reached
+            Invalid,      ///< a sample failed the validity predicate
+            Unevaluable,  ///< the curve could not give a sample (e.g. a projection failed)
+            Gap,          ///< consecutive samples stayed farther than `step` apart after every halving
+            Interrupted,  ///< the interrupt fired
+            Budget        ///< more than maxSamples samples
+        };
+        const char *walkEndName(WalkEnd end);
+
+        struct WalkSettings
+        {
+            double step{0.02};           ///< largest configuration-space distance between consecutive samples
+            unsigned int maxHalvings{12};  ///< parameter halvings allowed to bring one sample within step
+            std::size_t maxSamples{1000000};  ///< hard cap on samples per walk
+        };
+
+        /** \brief The outcome. For Prefix, the last valid sample is (segment, t) with configuration
+            lastValid; `length` is the configuration-space length walked along the samples up to it
+            (for the other orders: the whole length if valid, else 0). */
+        struct WalkResult
+        {
+            WalkEnd end{WalkEnd::Complete};
+            std::size_t segment{0};  ///< segment i (curve P_i → P_{i+1}) of the last valid sample
+            double t{0.0};           ///< its parameter on that segment
+            Eigen::VectorXd lastValid;
+            double length{0.0};
+            std::size_t samples{0};  ///< samples evaluated
+            bool valid() const
+            {
+                return end == WalkEnd::Complete;
+            }
+        };
+
+        class PathWalker
+        {
+        public:
+            /** \brief The point at t ∈ (0, 1) of the curve from P_segment to P_segment+1; false if it
+                cannot be evaluated. Not called at t = 0 or t = 1 (the points themselves). */
+            using Curve = std::function<bool(std::size_t segment, double t, Eigen::Ref<Eigen::VectorXd> out)>;
+            using Validity = std::function<bool(const Eigen::Ref<const Eigen::VectorXd> &q)>;
+            /** \brief Called on each accepted sample in path order (Prefix / AllOrNothing: after its
+                check; Bisection: only when the whole path is valid), the first point included. */
+            using Visitor = std::function<void(std::size_t segment, double t, const Eigen::VectorXd &q)>;
+
+            explicit PathWalker(const ConfigurationSpace &space) : space_(&space)
+            {
+            }
+
+            /** \brief Walk the chain `points` with `curve` between them. `valid` may be empty (every
+                sample valid: a densification). The first point is not checked (it is the motion's
+                start, valid by assumption) unless checkFirst. */
+            WalkResult walk(const std::vector<Eigen::VectorXd> &points, const Curve &curve, const Validity &valid,
+                            WalkOrder order, const WalkSettings &settings, const std::function<bool()> &interrupt = {},
+                            const Visitor &visit = {}, bool checkFirst = false);
+
+            /** \brief The point at parameter s ∈ [0, 1] of the chain, s measured along the chords
+                P_i → P_{i+1} (configuration-space distance): the curve of the chord that holds it, at
+                the chord's local fraction. False if the curve cannot evaluate it. */
+            bool pointAt(const std::vector<Eigen::VectorXd> &points, const Curve &curve, double s,
+                         Eigen::Ref<Eigen::VectorXd> out) const;
+            /** \brief The chord-length parameter (as pointAt) of the point at t on segment `segment`. */
+            double parameterOf(const std::vector<Eigen::VectorXd> &points, std::size_t segment, double t) const;
+            /** \brief Total chord length of the chain. */
+            double chordLength(const std::vector<Eigen::VectorXd> &points) const;
+
+            /** \brief The straight geodesic P_i → P_{i+1} of the space (ConfigurationSpace::interpolate). */
+            Curve straight(const std::vector<Eigen::VectorXd> &points) const;
+
+        private:
+            struct Sample
+            {
+                std::size_t segment;
+                double t;
+                Eigen::VectorXd q;
+            };
+            const ConfigurationSpace *space_;
+            std::vector<Sample> samples_;
+            Eigen::VectorXd q_, previous_;
+        };
+    }  // namespace model
+}  // namespace ompl_manip
+
+#endif

@@ -76,3 +76,8 @@ ompl_manip_add_test(test_cli test_cli.cpp)
 # test_cli runs the built ompl-manip program on tests/data/tiny_ball.yaml.
 add_dependencies(test_cli ompl-manip)
 target_compile_definitions(test_cli PRIVATE OMPL_MANIP_CLI="$<TARGET_FILE:ompl-manip>")
+# test_ompl_interfaces: MRRT solutions through getSolutionPath, interpolate, check, PathSimplifier;
+# its determinism test runs ompl-manip twice.
+ompl_manip_add_test(test_ompl_interfaces test_ompl_interfaces.cpp)
+add_dependencies(test_ompl_interfaces ompl-manip)
+target_compile_definitions(test_ompl_interfaces PRIVATE OMPL_MANIP_CLI="$<TARGET_FILE:ompl-manip>")

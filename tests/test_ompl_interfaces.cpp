@@ -1,0 +1,214 @@
+/* MRRT's solutions reached through OMPL's own interfaces only: getSolutionPath(),
+ * PathGeometric::interpolate(), check(), PathSimplifier (shortcuts, reduceVertices, simplifyMax).
+ * Every state these produce must satisfy the constraints of its graph state and be collision-free,
+ * and consecutive states must be close (no jump): OMPL's interpolate() cuts each edge into pieces
+ * no longer than the validity-checking resolution, so two consecutive output states farther apart
+ * than a few resolutions mean that interpolation left the certified segment. The values checked here
+ * come from the graph's own constraint evaluation (ConstraintGraph::contains on the state's label)
+ * and the collision checker; the independent checker of tests/support checks the same paths with
+ * its own kinematics and geometry.
+ *
+ * Also: the same seed gives a byte-identical path file (`ompl-manip plan`, two processes), and the
+ * RRTConnect baseline on the whole-graph space returns within its time limit.
+ */
+#include <ompl_manip/planners/MRRT.h>
+#include <ompl_manip/tools/Scenario.h>
+
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+using namespace ompl_manip;
+
+namespace
+{
+    const std::string kMainScenario = std::string(OMPL_MANIP_SOURCE_DIR) + "/benchmarks/scenarios/ur5_ball_in_box.yaml";
+
+    struct Solved
+    {
+        ompl::geometric::SimpleSetupPtr ss;
+        std::shared_ptr<planners::MRRT> mrrt;
+    };
+
+    Solved solve(tools::ScenarioWorld &world, affordance::Guidance guidance, double seconds)
+    {
+        const tools::ManipulationProblem problem = world.problem(guidance);
+        Solved s;
+        s.ss = tools::makeGraphSetup(problem);
+        s.mrrt = std::make_shared<planners::MRRT>(s.ss->getSpaceInformation());
+        s.mrrt->setLocalTargets(true);
+        s.mrrt->setRange(0.35);
+        s.ss->setPlanner(s.mrrt);
+        s.ss->setup();
+        s.ss->solve(seconds);
+        return s;
+    }
+
+    /* Every state valid and in its (labelled) graph state; consecutive states at most `maxGap` apart.
+       Returns the largest gap. */
+    double expectSound(const ompl::geometric::PathGeometric &path, const graph::GraphStateSpace &space,
+                       double maxGap, const std::string &what, bool collisions = true)
+    {
+        const auto &si = path.getSpaceInformation();
+        const auto &g = space.graph();
+        constraints::FunctionWorkspace ws;
+        const double tol = 1.5 * space.solverSettings().tolerance;
+        double largest = 0.0;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const ompl::base::State *s = path.getState(i);
+            const int gs = s->as<graph::GraphStateSpace::StateType>()->graphState;
+            EXPECT_GE(gs, 0) << what << ": state " << i << " has no graph state";
+            if (gs >= 0)
+                EXPECT_TRUE(g.contains(gs, space.configuration(s), ws, tol))
+                    << what << ": state " << i << " violates the constraints of '" << g.state(gs).name << "'";
+            if (collisions)
+                EXPECT_TRUE(si->isValid(s)) << what << ": state " << i << " is in collision";
+            if (i > 0)
+            {
+                const double d = si->distance(path.getState(i - 1), s);
+                largest = std::max(largest, d);
+                EXPECT_LE(d, maxGap) << what << ": states " << i - 1 << " and " << i << " are " << d << " apart";
+            }
+        }
+        return largest;
+    }
+}  // namespace
+
+class OmplInterfaces : public ::testing::TestWithParam<affordance::Guidance>
+{
+};
+
+TEST_P(OmplInterfaces, SolutionInterpolatedCheckedAndSimplifiedStaysSound)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
+    // A run may miss its time limit (MRRT on the `states` graph solves ~90 % of runs in 20 s): up to
+    // six runs, three solved ones checked, at least two required.
+    int solved = 0;
+    for (int run = 0; run < 6 && solved < 3; ++run)
+    {
+        SCOPED_TRACE("run " + std::to_string(run));
+        Solved s = solve(world, GetParam(), 10.0);
+        if (!s.ss->haveExactSolutionPath())
+            continue;
+        ++solved;
+        const auto &space = *std::dynamic_pointer_cast<graph::GraphStateSpace>(s.ss->getStateSpace());
+        const auto si = s.ss->getSpaceInformation();
+        const double resolution = si->getStateValidityCheckingResolution() * space.getMaximumExtent();
+        // OMPL cuts an edge into pieces of at most the resolution (chord length); the curve between two
+        // pieces is a short projected arc: three resolutions is far below any jump between branches.
+        const double maxGap = 3.0 * resolution;
+
+        const ompl::geometric::PathGeometric solution = s.ss->getSolutionPath();
+        EXPECT_TRUE(solution.check()) << "the solution as returned";
+
+        ompl::geometric::PathGeometric dense(solution);
+        dense.interpolate();
+        EXPECT_GT(dense.getStateCount(), solution.getStateCount());
+        EXPECT_TRUE(dense.check()) << "the solution after PathGeometric::interpolate()";
+        expectSound(dense, space, maxGap, "interpolate()");
+
+        // Many more states than the resolution asks for (60 per edge: the old guard in
+        // GraphStateSpace::interpolate returned the edge's start after 50 calls). Collision checking is
+        // discrete at the resolution, as everywhere in OMPL: a state between two checked samples may
+        // graze an obstacle, so only the constraints and the continuity are asserted here.
+        ompl::geometric::PathGeometric fine(solution);
+        fine.interpolate(static_cast<unsigned int>(solution.getStateCount() * 60));
+        expectSound(fine, space, maxGap, "interpolate(n)", false);
+
+        ompl::geometric::PathSimplifier simplifier(si);
+        ompl::geometric::PathGeometric reduced(solution);
+        simplifier.reduceVertices(reduced);
+        EXPECT_TRUE(reduced.check()) << "after reduceVertices";
+        ompl::geometric::PathGeometric shortcut(solution);
+        simplifier.shortcutPath(shortcut);
+        EXPECT_TRUE(shortcut.check()) << "after shortcutPath";
+        ompl::geometric::PathGeometric simplified(solution);
+        simplifier.simplifyMax(simplified);
+        EXPECT_TRUE(simplified.check()) << "after simplifyMax";
+        EXPECT_LE(simplified.getStateCount(), solution.getStateCount());
+        simplified.interpolate();
+        EXPECT_TRUE(simplified.check()) << "after simplifyMax and interpolate()";
+        expectSound(simplified, space, maxGap, "simplifyMax + interpolate()");
+    }
+    EXPECT_GE(solved, 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Guidances, OmplInterfaces,
+                         ::testing::Values(affordance::Guidance::Waypoints, affordance::Guidance::States,
+                                           affordance::Guidance::None),
+                         [](const ::testing::TestParamInfo<affordance::Guidance> &info) {
+                             return std::string(affordance::guidanceName(info.param));
+                         });
+
+/* Interpolation depends on its arguments only: the same call gives the same state, whatever came
+   before (no count of earlier calls, no memory of the previous target). */
+TEST(OmplInterfacesInterpolate, SameArgumentsSameState)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
+    Solved s = solve(world, affordance::Guidance::Waypoints, 10.0);
+    ASSERT_TRUE(s.ss->haveExactSolutionPath());
+    const auto si = s.ss->getSpaceInformation();
+    const auto &path = s.ss->getSolutionPath();
+    ompl::base::State *a = si->allocState(), *b = si->allocState();
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+    {
+        si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1), 0.37, a);
+        for (int k = 0; k < 120; ++k)  // many calls toward the same target
+            si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1), 0.01 * (k % 100), b);
+        si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1), 0.37, b);
+        EXPECT_TRUE(si->getStateSpace()->equalStates(a, b)) << "edge " << i;
+    }
+    si->freeState(a);
+    si->freeState(b);
+}
+
+/* RRTConnect on the whole-graph space (the baseline): its connect loop does not poll the termination
+   condition, so a motion toward an unreachable target must end by itself. Generous limit: 3 s of
+   planning must return within 30 s. */
+TEST(OmplInterfacesBaseline, RRTConnectOnTheGraphSpaceReturns)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
+    const tools::ManipulationProblem problem = world.problem(affordance::Guidance::None);
+    auto ss = tools::makeGraphSetup(problem);
+    ss->setPlanner(std::make_shared<ompl::geometric::RRTConnect>(ss->getSpaceInformation()));
+    ss->setup();
+    const auto t0 = std::chrono::steady_clock::now();
+    ss->solve(3.0);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(elapsed, 30.0);
+    if (ss->haveExactSolutionPath())
+        EXPECT_TRUE(ss->getSolutionPath().check());
+}
+
+/* The same seed gives a byte-identical path file. */
+TEST(OmplInterfacesDeterminism, SameSeedSamePathFile)
+{
+    const std::string program = std::string(OMPL_MANIP_CLI);
+    std::string contents[2];
+    for (int k = 0; k < 2; ++k)
+    {
+        const std::string dir = ::testing::TempDir() + "/ompl_manip_determinism_" + std::to_string(k);
+        const std::string cmd = "'" + program + "' plan '" + kMainScenario + "' --seed 7 --output '" + dir +
+                                "' > /dev/null 2>&1";
+        ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+        std::ifstream in(dir + "/ur5_ball_in_box_path.json");
+        ASSERT_TRUE(in.good());
+        std::stringstream ss;
+        ss << in.rdbuf();
+        contents[k] = ss.str();
+    }
+    EXPECT_FALSE(contents[0].empty());
+    EXPECT_EQ(contents[0], contents[1]);
+}

@@ -631,3 +631,42 @@ TEST(ContinuousProjectedStateSpace, RejectsAmbientSpacesItCannotModel)
     // The constraint's ambient dimension must match (OMPL's own check or ours).
     EXPECT_THROW(ContinuousProjectedStateSpace(box(4, -1.0, 1.0), std::make_shared<Sphere>()), ompl::Exception);
 }
+
+/* Drop-in behaviour of ProjectedStateSpace: discreteGeodesic clears the caller's vector before filling
+   it, and interpolate() returns a state of that geodesic (not a fresh projection of a chord point). */
+TEST(ContinuousProjectedStateSpace, GeodesicIsClearedAndInterpolationLiesOnIt)
+{
+    auto constraint = std::make_shared<ChainTipHeight>(std::vector<double>(4, 0.5), 0.8);
+    auto space = std::make_shared<ContinuousProjectedStateSpace>(box(4, -M_PI, M_PI), constraint);
+    auto si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    auto sampler = space->allocStateSampler();
+    ob::ScopedState<> a(space), b(space), mid(space);
+    ob::State *stale = space->allocState();
+    int compared = 0;
+    for (int k = 0; k < 20; ++k)
+    {
+        sampler->sampleUniform(a.get());
+        sampler->sampleUniformNear(b.get(), a.get(), 0.5);
+        std::vector<ob::State *> geodesic{stale};  // a state the caller still owns
+        space->discreteGeodesic(a.get(), b.get(), true, &geodesic);
+        ASSERT_FALSE(geodesic.empty());
+        EXPECT_NE(geodesic.front(), stale) << "the geodesic was appended to, not cleared";
+        EXPECT_TRUE(space->equalStates(geodesic.front(), a.get()));
+        for (double t : {0.25, 0.5, 0.75})
+        {
+            space->interpolate(a.get(), b.get(), t, mid.get());
+            bool onGeodesic = false;
+            for (const ob::State *g : geodesic)
+                onGeodesic = onGeodesic || space->equalStates(g, mid.get());
+            EXPECT_TRUE(onGeodesic) << "interpolate(t = " << t << ") is not a state of the geodesic";
+            ++compared;
+        }
+        for (ob::State *g : geodesic)
+            if (g != stale)
+                space->freeState(g);
+    }
+    space->freeState(stale);
+    EXPECT_EQ(compared, 60);
+}

@@ -1,5 +1,8 @@
 #include "ompl_manip/constraints/OmplConstraint.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <ompl/util/Exception.h>
 
 namespace ompl_manip
@@ -51,7 +54,10 @@ namespace ompl_manip
         bool OmplConstraint::project(Eigen::Ref<Eigen::VectorXd> x) const
         {
             auto solver = solvers_.acquire();
-            solver->settings().tolerance = getTolerance();
+            // One convention with ContinuousProjectedStateSpace: every level within ε/√levels, so that the
+            // stacked error OMPL's isSatisfied measures (‖f(x)‖ ≤ ε) holds after a successful projection.
+            const unsigned int levels = std::max(1u, constraints_.levels());
+            solver->settings().tolerance = getTolerance() / std::sqrt(static_cast<double>(levels));
             solver->settings().maxIterations = getMaxIterations();
             return solver->solve(x) == SolverStatus::Success;
         }

@@ -331,7 +331,10 @@ namespace ompl_manip
         {
             ++geodesics_;
             if (geodesic != nullptr)
+            {
+                geodesic->clear();  // as ProjectedStateSpace: the caller owns (and frees) what it held
                 geodesic->push_back(cloneState(from));
+            }
             if (!interpolate && si_ == nullptr)
                 throw ompl::Exception("ContinuousProjectedStateSpace::discreteGeodesic: no SpaceInformation to check "
                                       "validity with (use ConstrainedSpaceInformation or setSpaceInformation)");
@@ -456,32 +459,22 @@ namespace ompl_manip
         void ContinuousProjectedStateSpace::interpolate(const ob::State *from, const ob::State *to, double t,
                                                         ob::State *state) const
         {
-            const auto &a = vec(from);
-            const auto &b = vec(to);
-            const model::ConfigurationSpace &cs = *configurationSpace_;
-            const double distance = cs.distance(a, b);
-            if (t <= 0.0 || distance == 0.0)
+            // As ompl::base::ConstrainedStateSpace: a state of the discrete geodesic from → to (the one
+            // discreteGeodesic walks, and the motion validator checks), chosen by its length along it
+            // (geodesicInterpolate), so that PathGeometric::interpolate() emits checked states only.
+            if (t <= 0.0)
             {
                 copyState(state, from);
                 return;
             }
-            WorkspaceHandle ws = acquire();
-            // Project the straight path only up to its point at t: planners ask for a short step toward
-            // a far sample, and the path beyond that point is not needed.
-            Eigen::VectorXd &target = ws->target;
-            if (t >= 1.0)
-                target = b;
+            std::vector<ob::State *> geodesic;
+            discreteGeodesic(from, to, true, &geodesic);
+            if (geodesic.size() < 2)
+                copyState(state, from);
             else
-                cs.interpolate(a, b, t, target);
-            std::vector<Eigen::VectorXd> &points = ws->projection.points;
-            ws->projector->project(a, target, ws->projection);
-            if (points.size() < 2)
-            {
-                copyState(state, from);
-                return;
-            }
-            truncateToLength(points, lambda_ * cs.distance(a, target) * (1.0 + 1e-9) + 1e-12, ws->cumulative);
-            state->as<StateType>()->copy(points.back());
+                copyState(state, geodesicInterpolate(geodesic, std::min(t, 1.0)));
+            for (ob::State *s : geodesic)
+                freeState(s);
         }
 
         void ContinuousProjectedStateSpace::printSettings(std::ostream &out) const

@@ -112,11 +112,10 @@ namespace ompl_manip
             bool discreteGeodesic(const ompl::base::State *from, const ompl::base::State *to, bool interpolate = false,
                                   std::vector<ompl::base::State *> *geodesic = nullptr) const override;
 
-            /** \brief A state around fraction t of the way from `from` to `to` on the manifold: the last
-                state reached by projecting the straight path from `from` to its point at t (the
-                projection of that point if the projector certifies the path). t = 0 is `from`; t = 1
-                is the last state discreteGeodesic(from, to, true) reaches. Projecting only up to t keeps
-                a planner's short step toward a far sample cheap. */
+            /** \brief As ompl::base::ConstrainedStateSpace::interpolate: the state of the discrete
+                geodesic from → to (discreteGeodesic with interpolate = true, the same states the motion
+                validator checks) at fraction t of its length (geodesicInterpolate). t = 0 is `from`;
+                t = 1 is the last state the geodesic reaches. */
             void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                              ompl::base::State *state) const override;
 

@@ -81,3 +81,4 @@ target_compile_definitions(test_cli PRIVATE OMPL_MANIP_CLI="$<TARGET_FILE:ompl-m
 ompl_manip_add_test(test_ompl_interfaces test_ompl_interfaces.cpp)
 add_dependencies(test_ompl_interfaces ompl-manip)
 target_compile_definitions(test_ompl_interfaces PRIVATE OMPL_MANIP_CLI="$<TARGET_FILE:ompl-manip>")
+ompl_manip_add_test(test_path_walker test_path_walker.cpp)

@@ -183,8 +183,11 @@ namespace ompl_manip
                     return r;
                 }
                 const double nominal = 1.0 / std::max(1.0, n);
+                // The shortest parameter step: a curve that still moves more than `step` over it jumps
+                // (a floor on the step itself, not a count per sample: approaching a jump by ever
+                // shorter steps would never end otherwise).
+                const double minDt = std::ldexp(nominal, -static_cast<int>(settings.maxHalvings));
                 double t = 0.0, dt = nominal;
-                unsigned int halvings = 0;
                 previous_ = a;
                 while (t < 1.0)
                 {
@@ -209,20 +212,18 @@ namespace ompl_manip
                     const double gap = space_->distance(previous_, q_);
                     if (!(gap <= tolerance))
                     {
-                        if (halvings >= settings.maxHalvings)
+                        if (!(0.5 * dt >= minDt))
                         {
                             r.end = WalkEnd::Gap;
                             return r;
                         }
                         dt *= 0.5;
-                        ++halvings;
                         continue;
                     }
                     if (!accept(i, tn, q_, gap))
                         return r;
                     previous_ = q_;
                     t = tn;
-                    halvings = 0;
                     dt = std::min(nominal, 2.0 * dt);
                 }
             }

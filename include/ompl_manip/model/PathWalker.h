@@ -9,7 +9,7 @@
  * configuration-space distance — it measures the distance between the
  * samples it evaluates, not only their parameters: where a curve moves
  * faster than its chord, the parameter step is halved until the spacing holds
- * (at most maxHalvings times per sample; past that the curve jumps and the
+ * (down to 2^-maxHalvings of its nominal parameter step; past that the curve jumps and the
  * walk stops there) — and calls a validity predicate on each sample.
  *
  * Orders:
@@ -63,7 +63,10 @@ namespace ompl_manip
         struct WalkSettings
         {
             double step{0.02};           ///< largest configuration-space distance between consecutive samples
-            unsigned int maxHalvings{12};  ///< parameter halvings allowed to bring one sample within step
+            /** The parameter step may be halved down to 2^-maxHalvings of its nominal value (chord / step
+                samples per segment) to bring samples within step; a curve that still moves farther over
+                that parameter step jumps. */
+            unsigned int maxHalvings{12};
             std::size_t maxSamples{1000000};  ///< hard cap on samples per walk
         };
 

@@ -25,6 +25,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 using namespace ompl_manip;
 
@@ -211,4 +212,45 @@ TEST(OmplInterfacesDeterminism, SameSeedSamePathFile)
     }
     EXPECT_FALSE(contents[0].empty());
     EXPECT_EQ(contents[0], contents[1]);
+}
+
+/* Two MRRT planners solving in two threads at once give the paths they give alone (same local seed). */
+TEST(OmplInterfacesDeterminism, TwoThreadsGiveTheResultsTheyGiveAlone)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
+    const tools::ManipulationProblem problem = world.problem(affordance::Guidance::Waypoints);
+    auto make = [&](std::uint_fast32_t seed) {
+        Solved s;
+        s.ss = tools::makeGraphSetup(problem);
+        s.mrrt = std::make_shared<planners::MRRT>(s.ss->getSpaceInformation());
+        s.mrrt->setLocalTargets(true);
+        s.mrrt->setRange(0.35);
+        s.mrrt->setLocalSeed(seed);
+        s.ss->setPlanner(s.mrrt);
+        s.ss->setup();
+        return s;
+    };
+    auto json = [](const Solved &s) {
+        std::ostringstream out;
+        if (s.mrrt->manipulationPath())
+            s.mrrt->manipulationPath()->writeJson(out, 0.05);
+        return out.str();
+    };
+    // A time limit the planner never reaches (it solves in milliseconds): the result is then the
+    // same whatever the load, and an iteration budget is not needed.
+    const double limit = 30.0;
+    Solved a = make(101), b = make(202);
+    a.ss->solve(limit);
+    b.ss->solve(limit);
+    ASSERT_TRUE(a.ss->haveExactSolutionPath() && b.ss->haveExactSolutionPath());
+    const std::string aloneA = json(a), aloneB = json(b);
+    EXPECT_NE(aloneA, aloneB);  // the seeds matter
+    Solved c = make(101), d = make(202);
+    std::thread tc([&]() { c.ss->solve(limit); });
+    std::thread td([&]() { d.ss->solve(limit); });
+    tc.join();
+    td.join();
+    EXPECT_EQ(json(c), aloneA);
+    EXPECT_EQ(json(d), aloneB);
 }

@@ -644,7 +644,12 @@ namespace ompl_manip
             if (!goal->couldSample())
                 return ompl::base::PlannerStatus::INVALID_GOAL;
             if (!sampler_)
+            {
                 sampler_ = std::make_shared<spaces::ConfigurationStateSampler>(space_);
+                // The sampler's seed comes from the planner's generator: a planner's run depends on its
+                // own seed only (setLocalSeed), not on which thread created its sampler first.
+                sampler_->setLocalSeed(static_cast<std::uint_fast32_t>(rng_.uniformInt(1, 1 << 30)));
+            }
 
             unsigned int invalidGoals = 0;
             auto pullGoal = [&](const ompl::base::PlannerTerminationCondition &cond) {

@@ -131,6 +131,16 @@ namespace ompl_manip
                 return weightSpec_;
             }
 
+            /** \brief Seed the planner's own generator. Every random choice of MRRT (samples, transitions,
+                crossing leaves) comes from it, so two planners given the same seed solve the same
+                problem identically, also when they run in two threads at once (OMPL's global seed only
+                orders the seeds of generators as they are created, which threads make
+                nondeterministic). Without it, the seed comes from OMPL's global sequence. */
+            void setLocalSeed(std::uint_fast32_t seed)
+            {
+                rng_.setLocalSeed(seed);
+            }
+
             /** \brief Per-transition counters of the last solve() (indexed like the graph's transitions). */
             const std::vector<TransitionStatistics> &transitionStatistics() const
             {
@@ -219,7 +229,7 @@ namespace ompl_manip
             std::vector<std::unique_ptr<graph::TransitionProjector>> projectors_;
             const ompl::base::PlannerTerminationCondition *ptc_{nullptr};  // during solve()
             constraints::FunctionWorkspace functions_;
-            ompl::base::StateSamplerPtr sampler_;
+            std::shared_ptr<spaces::ConfigurationStateSampler> sampler_;
             ompl::base::State *scratch_{nullptr};
             std::vector<Node *> nodes_;
             std::vector<Edge *> edges_;

@@ -30,6 +30,11 @@ namespace ompl_manip
             void sampleUniform(ompl::base::State *state) override;
             void sampleUniformNear(ompl::base::State *state, const ompl::base::State *near, double distance) override;
             void sampleGaussian(ompl::base::State *state, const ompl::base::State *mean, double stdDev) override;
+            /** \brief Seed this sampler's generator (reproducible runs of planners in several threads). */
+            void setLocalSeed(std::uint_fast32_t seed)
+            {
+                rng_.setLocalSeed(seed);
+            }
 
         private:
             const model::ConfigurationSpace &cs_;

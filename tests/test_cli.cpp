@@ -351,8 +351,17 @@ TEST_F(CliTest, BenchmarkWritesLogDatabaseAndJson)
                   (std::vector<std::string>{"geometric_MRRT_waypoint|2", "geometric_RRTConnect_none|2"}));
         // MRRT's own counters and OMPL's node counts are columns of the runs table.
         const std::vector<std::string> columns = query("SELECT name FROM pragma_table_info('runs')");
-        for (const char *column : {"graph_states", "mrrt_nodes", "mrrt_attempts", "time", "solved"})
+        for (const char *column : {"graph_states", "mrrt_nodes", "mrrt_attempts", "time", "solved",
+                                   "simplified_correct_solution"})
             EXPECT_NE(std::find(columns.begin(), columns.end(), column), columns.end()) << column;
+        // OMPL's own verdicts on MRRT's solutions (PathGeometric::check() through our motion validator),
+        // before and after its PathSimplifier: every solved run is a correct solution, of every planner.
+        EXPECT_EQ(query("SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE "
+                        "r.solved = 1 AND (r.correct_solution != 1 OR "
+                        "r.simplified_correct_solution != 1)"),
+                  std::vector<std::string>{"0"});
+        // (tiny_ball is seldom solved within 0.5 s: test_ompl_interfaces checks solved paths of the main
+        // scenario through the same OMPL calls.)
     }
 
     // The last line of stdout is the JSON summary.

@@ -317,8 +317,10 @@ namespace ompl_manip
             }
 
             // Time limit, 4096 MB, runs, progress polled every 0.05 s, no progress bar, console output
-            // not saved, no simplification (the recorded time is the planner's solve time alone).
-            const ot::Benchmark::Request request(timeLimit, 4096.0, runs, 0.05, false, false, false);
+            // not saved, and OMPL's simplification of every solution (PathSimplifier through our state
+            // space: its simplified_* columns, correct_solution included, go to the database; the
+            // recorded `time` stays the planner's solve time alone).
+            const ot::Benchmark::Request request(timeLimit, 4096.0, runs, 0.05, false, false, true);
             if (options_.progress)
                 *options_.progress << "== " << scenario.name << ": " << scenario.planners.size() << " planner(s) x "
                                    << runs << " run(s) of at most " << timeLimit << " s" << std::endl;

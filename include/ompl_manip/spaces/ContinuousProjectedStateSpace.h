@@ -26,10 +26,14 @@
  * or an ompl_manip ConfigurationStateSpace whose components are all RealVector.
  *
  * A user ompl::base::Constraint is evaluated through constraints::OmplFunction
- * and projected by our NewtonRaphsonSolver (its Lipschitz constant is
- * estimated by sampling once per setup); an ompl_manip
+ * and projected by our NewtonRaphsonSolver. Its Lipschitz constant is unknown:
+ * it is estimated by sampling once per setup and only sizes the steps; every
+ * certified step must also pass the a-posteriori check of PathProjector (the
+ * solver's Jacobians at both ends of the step differ by less than σ_r at its
+ * start, Lemma 2.2), and a rank-deficient point certifies nothing (see
+ * projection/PathProjector.h for exactly what is guaranteed). An ompl_manip
  * constraints::OmplConstraint is used through its own ConstraintSet, which
- * keeps its analytic Lipschitz bound (Appendix A).
+ * keeps its analytic Lipschitz bound (Appendix A) where that bound is proven.
  *
  * Thread safety: discreteGeodesic, interpolate, projectState and the samplers
  * may run on several threads at once (projectors come from a

@@ -64,6 +64,7 @@ set(OMPL_MANIP_SOURCES
   src/graph/GraphStateSpace.cpp
   src/spaces/ContinuousProjectedStateSpace.cpp
   src/affordance/Documentation.cpp
+  src/affordance/DocumentationFrames.cpp
   src/affordance/GraspConstraints.cpp
   src/affordance/PlacementFunction.cpp
   src/affordance/GraphFactory.cpp

@@ -421,7 +421,7 @@ namespace
     // ------------------------------------------------------------------ UR5
     struct Ur5
     {
-        model::DevicePtr device;
+        model::DeviceConstPtr device;
         std::shared_ptr<const model::ConfigurationSpace> space;
         constraints::ConstraintSet welding;
         int elbow{-1}, wrist2{-1};  // coordinates in q
@@ -430,9 +430,10 @@ namespace
     Ur5 makeUr5()
     {
         Ur5 u;
-        u.device = std::make_shared<model::Device>();
-        u.device->addUrdfModel("ur5", demos::modelDirectory() + "/ur5.urdf");
-        const int gripper = u.device->addFrame("ur5/gripper", "ur5/gripper_link", demos::ur5GripperPlacement());
+        model::DeviceBuilder builder;
+        builder.addUrdfModel("ur5", demos::modelDirectory() + "/ur5.urdf");
+        const int gripper = builder.addFrame("ur5/gripper", "ur5/gripper_link", demos::ur5GripperPlacement());
+        u.device = builder.build();
         u.space = std::shared_ptr<const model::ConfigurationSpace>(u.device, &u.device->configurationSpace());
         auto line = std::make_shared<constraints::RelativeTransformation>("gripper on line", u.device, -1, gripper);
         u.welding.add(

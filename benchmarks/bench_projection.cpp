@@ -104,9 +104,10 @@ int main(int argc, char **argv)
     const Result a = run("sphere", r3, sphere, sphereSamples, tolerance, iterations);
 
     // (b) UR5 gripper on a horizontal line (x free), fixed orientation
-    auto device = std::make_shared<model::Device>();
-    device->addUrdfModel("ur5", demos::modelDirectory() + "/ur5.urdf");
-    const int gripper = device->addFrame("ur5/gripper", "ur5/gripper_link", demos::ur5GripperPlacement());
+    model::DeviceBuilder builder;
+    builder.addUrdfModel("ur5", demos::modelDirectory() + "/ur5.urdf");
+    const int gripper = builder.addFrame("ur5/gripper", "ur5/gripper_link", demos::ur5GripperPlacement());
+    const model::DeviceConstPtr device = builder.build();
     auto cs = std::shared_ptr<const model::ConfigurationSpace>(device, &device->configurationSpace());
     auto line = std::make_shared<constraints::RelativeTransformation>("gripper on line", device, -1, gripper);
     constraints::ConstraintSet welding;

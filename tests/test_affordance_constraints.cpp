@@ -34,7 +34,8 @@ using namespace ompl_manip::affordance;
 using constraints::Constraint;
 using constraints::FunctionWorkspace;
 using model::Device;
-using model::DevicePtr;
+using model::DeviceBuilder;
+using model::DeviceConstPtr;
 using model::RootJoint;
 using model::Transform;
 using testing::HasSubstr;
@@ -248,22 +249,31 @@ namespace
        the table frame, ω = (θ, 0, 0). */
     struct TableScene
     {
-        DevicePtr device = std::make_shared<Device>();
+        DeviceConstPtr device;
         ContactPolygon table, shelf, boxBottom, boxTop;
         V3 tableCentre{0.2, -0.1, 0.8};
         V3 shelfCentre{2.0, 0.0, 1.2};
 
         TableScene()
         {
-            device->addUrdfModelFromString("table", bodyUrdf("table"), RootJoint::fixed(translation({0.2, -0.1, 0.0})));
-            device->addUrdfModelFromString("shelf", bodyUrdf("shelf"), RootJoint::fixed(translation({2.0, 0.0, 0.0})));
-            device->addUrdfModelFromString("box", bodyUrdf("box"),
-                                           RootJoint::floating(V3::Constant(-5.0), V3::Constant(5.0)));
-            table = addContactPolygon(*device, "table", square("top", "base_link", 0.0, 0.0, 0.8, 0.5, true, 0.05));
-            shelf = addContactPolygon(*device, "shelf", square("top", "base_link", 0.0, 0.0, 1.2, 0.3, true, 0.1));
-            boxBottom = addContactPolygon(*device, "box",
+            DeviceBuilder builder = models();
+            table = addContactPolygon(builder, "table", square("top", "base_link", 0.0, 0.0, 0.8, 0.5, true, 0.05));
+            shelf = addContactPolygon(builder, "shelf", square("top", "base_link", 0.0, 0.0, 1.2, 0.3, true, 0.1));
+            boxBottom = addContactPolygon(builder, "box",
                                           square("bottom", "base_link", 0.0, 0.0, -kHalf, kHalf, false, 0.02));
-            boxTop = addContactPolygon(*device, "box", square("top", "base_link", 0.0, 0.0, kHalf, kHalf, true, 0.03));
+            boxTop = addContactPolygon(builder, "box", square("top", "base_link", 0.0, 0.0, kHalf, kHalf, true, 0.03));
+            device = builder.build();
+        }
+
+        /* The scene's models, without any contact frame. */
+        static DeviceBuilder models()
+        {
+            DeviceBuilder builder;
+            builder.addUrdfModelFromString("table", bodyUrdf("table"), RootJoint::fixed(translation({0.2, -0.1, 0.0})));
+            builder.addUrdfModelFromString("shelf", bodyUrdf("shelf"), RootJoint::fixed(translation({2.0, 0.0, 0.0})));
+            builder.addUrdfModelFromString("box", bodyUrdf("box"),
+                                           RootJoint::floating(V3::Constant(-5.0), V3::Constant(5.0)));
+            return builder;
         }
 
         const model::ConfigurationSpace &space() const
@@ -344,35 +354,48 @@ TEST(ContactPolygon, FrameAndVertices)
     EXPECT_TRUE(near(s.boxBottom.vertices[2], V2(-rb, 0)));
     EXPECT_TRUE(near(s.boxBottom.vertices[3], V2(0, -rb)));
 
-    // A second call reuses the frame.
+    // On the built device, the polygon is looked up: the same frame and vertices.
     const std::size_t n = frames.size();
-    const ContactPolygon again =
-        addContactPolygon(*s.device, "table", square("top", "base_link", 0.0, 0.0, 0.8, 0.5, true, 0.05));
+    const ContactSurface top = square("top", "base_link", 0.0, 0.0, 0.8, 0.5, true, 0.05);
+    const ContactPolygon again = contactPolygon(*s.device, "table", top);
     EXPECT_EQ(again.frame, s.table.frame);
     EXPECT_EQ(s.device->frames().size(), n);
     ASSERT_EQ(again.vertices.size(), 4u);
     for (std::size_t i = 0; i < 4; ++i)
         EXPECT_TRUE(near(again.vertices[i], s.table.vertices[i]));
+    // A contact whose frame was not added while building: the error names the frame.
+    const ContactSurface side = square("side", "base_link", 0, 0, 1.0, 0.2, true);
+    EXPECT_THAT(invalidArgument([&] { contactPolygon(*s.device, "shelf", side); }), HasSubstr("no frame 'shelf/side'"));
+    // The same name with another polygon.
+    EXPECT_THROW(contactPolygon(*s.device, "table", square("top", "base_link", 0.0, 0.0, 0.9, 0.5, true)),
+                 std::invalid_argument);
+
+    // While building, a second call reuses the frame.
+    DeviceBuilder b = TableScene::models();
+    const ContactPolygon first = addContactPolygon(b, "table", top);
+    const std::size_t m = b.device().frames().size();
+    const ContactPolygon second = addContactPolygon(b, "table", top);
+    EXPECT_EQ(second.frame, first.frame);
+    EXPECT_EQ(b.device().frames().size(), m);
 
     // Bad input.
     ContactSurface two = square("two", "base_link", 0, 0, 0, 0.1, true);
     two.vertices.resize(2);
-    EXPECT_THAT(invalidArgument([&] { addContactPolygon(*s.device, "table", two); }), HasSubstr("table/two"));
-    EXPECT_THROW(addContactPolygon(*s.device, "table", square("x", "no_link", 0, 0, 0, 0.1, true)),
-                 std::invalid_argument);
+    EXPECT_THAT(invalidArgument([&] { addContactPolygon(b, "table", two); }), HasSubstr("table/two"));
+    EXPECT_THROW(addContactPolygon(b, "table", square("x", "no_link", 0, 0, 0, 0.1, true)), std::invalid_argument);
     // A contact named after a link: the frame "table/base_link" exists and is not the contact's.
     EXPECT_THAT(invalidArgument([&] {
-                    addContactPolygon(*s.device, "table", square("base_link", "base_link", 0, 0, 0.8, 0.5, true));
+                    addContactPolygon(b, "table", square("base_link", "base_link", 0, 0, 0.8, 0.5, true));
                 }),
                 HasSubstr("table/base_link"));
     // The same name with another polygon.
-    EXPECT_THROW(addContactPolygon(*s.device, "table", square("top", "base_link", 0.0, 0.0, 0.9, 0.5, true)),
+    EXPECT_THROW(addContactPolygon(b, "table", square("top", "base_link", 0.0, 0.0, 0.9, 0.5, true)),
                  std::invalid_argument);
     ContactSurface warped = square("warped", "base_link", 0, 0, 0.8, 0.5, true);
     warped.vertices[2].z() += 0.01;
-    EXPECT_THAT(invalidArgument([&] { addContactPolygon(*s.device, "table", warped); }), HasSubstr("planar"));
-    EXPECT_EQ(s.device->findFrame("table/warped"), -1) << "a refused polygon adds no frame";
-    EXPECT_EQ(s.device->frames().size(), n);
+    EXPECT_THAT(invalidArgument([&] { addContactPolygon(b, "table", warped); }), HasSubstr("planar"));
+    EXPECT_EQ(b.device().findFrame("table/warped"), -1) << "a refused polygon adds no frame";
+    EXPECT_EQ(b.device().frames().size(), m);
 }
 
 TEST(PlacementFunction, RestingInsideWithYaw)
@@ -758,19 +781,21 @@ namespace
        (-1, 1, 0)/√2, Z = X × Y = (-1, -1, 0)/√2. */
     struct DrawerScene
     {
-        DevicePtr device = std::make_shared<Device>();
+        DeviceConstPtr device;
         ContactPolygon drawer, boxBottom;
         int slide{-1};
 
         DrawerScene()
         {
-            device->addUrdfModelFromString("cabinet", kCabinetUrdf,
+            DeviceBuilder builder;
+            builder.addUrdfModelFromString("cabinet", kCabinetUrdf,
                                            RootJoint::fixed(Transform(Rz(pi / 2), V3(1.0, 1.0, 0.0))));
-            device->addUrdfModelFromString("box", bodyUrdf("box"),
+            builder.addUrdfModelFromString("box", bodyUrdf("box"),
                                            RootJoint::floating(V3::Constant(-5.0), V3::Constant(5.0)));
-            drawer = addContactPolygon(*device, "cabinet", square("bottom", "drawer", 0.0, 0.0, 0.0, 0.2, true));
+            drawer = addContactPolygon(builder, "cabinet", square("bottom", "drawer", 0.0, 0.0, 0.0, 0.2, true));
             boxBottom =
-                addContactPolygon(*device, "box", square("bottom", "base_link", 0.0, 0.0, -kHalf, kHalf, false));
+                addContactPolygon(builder, "box", square("bottom", "base_link", 0.0, 0.0, -kHalf, kHalf, false));
+            device = builder.build();
             slide = device->joints()[device->jointIndex("cabinet/slide")].iq;
         }
         const model::ConfigurationSpace &space() const
@@ -872,14 +897,15 @@ TEST(PlacementJacobian, SupportOnAFloatingTray)
 {
     // The support itself turns and translates (a tray carried around): the linear rows include
     // the (o_M - o_S) × ω_S term of the support's rotation.
-    auto device = std::make_shared<Device>();
+    DeviceBuilder builder;
     const RootJoint free = RootJoint::floating(V3::Constant(-3.0), V3::Constant(3.0));
-    device->addUrdfModelFromString("tray", bodyUrdf("tray"), free);
-    device->addUrdfModelFromString("box", bodyUrdf("box"), free);
+    builder.addUrdfModelFromString("tray", bodyUrdf("tray"), free);
+    builder.addUrdfModelFromString("box", bodyUrdf("box"), free);
     const ContactPolygon tray =
-        addContactPolygon(*device, "tray", square("top", "base_link", 0.05, -0.02, 0.01, 0.2, true));
+        addContactPolygon(builder, "tray", square("top", "base_link", 0.05, -0.02, 0.01, 0.2, true));
     const ContactPolygon bottom =
-        addContactPolygon(*device, "box", square("bottom", "base_link", 0.0, 0.0, -kHalf, kHalf, false));
+        addContactPolygon(builder, "box", square("bottom", "base_link", 0.0, 0.0, -kHalf, kHalf, false));
+    const DeviceConstPtr device = builder.build();
     using Output = PlacementFunction::Output;
     PlacementFunction place("tray place", device, {bottom}, {tray}, Output::Placement);
     PlacementFunction param("tray param", device, {bottom}, {tray}, Output::Parametrization);
@@ -940,7 +966,7 @@ namespace
        with a handle frame. */
     struct GraspScene
     {
-        DevicePtr device = std::make_shared<Device>();
+        DeviceConstPtr device;
         Transform gripperPlacement = Transform::fromXyzRpy({0.1, 0.02, -0.03}, {0.3, -0.2, 0.5});
         Transform handlePlacement = Transform::fromXyzRpy({-0.04, 0.05, 0.01}, {-0.4, 0.7, 0.1});
         Transform gripperBody = Transform::fromXyzRpy({0.3, -0.2, 0.5}, {0.2, 0.1, -0.6});
@@ -948,12 +974,14 @@ namespace
 
         GraspScene()
         {
-            device->addUrdfModelFromString("gripper", bodyUrdf("gripper"),
+            DeviceBuilder builder;
+            builder.addUrdfModelFromString("gripper", bodyUrdf("gripper"),
                                            RootJoint::floating(V3::Constant(-3.0), V3::Constant(3.0)));
-            device->addUrdfModelFromString("object", bodyUrdf("object"),
+            builder.addUrdfModelFromString("object", bodyUrdf("object"),
                                            RootJoint::floating(V3::Constant(-3.0), V3::Constant(3.0)));
-            gripper = device->addFrame("gripper/grip", "gripper/base_link", gripperPlacement);
-            handle = device->addFrame("object/handle", "object/base_link", handlePlacement);
+            gripper = builder.addFrame("gripper/grip", "gripper/base_link", gripperPlacement);
+            handle = builder.addFrame("object/handle", "object/base_link", handlePlacement);
+            device = builder.build();
         }
         const model::ConfigurationSpace &space() const
         {

@@ -26,14 +26,16 @@ namespace
     /* Two free-floating objects A and B; B is moved along a direction. */
     struct TwoObjects
     {
-        model::DevicePtr device = std::make_shared<model::Device>();
+        model::DeviceConstPtr device;
         collision::CollisionScenePtr scene;
         TwoObjects(const std::string &geomA, const std::string &geomB, const std::string &dir = ".")
         {
-            device->addUrdfModelFromString("a", objectUrdf("a", geomA),
+            model::DeviceBuilder builder;
+            builder.addUrdfModelFromString("a", objectUrdf("a", geomA),
                                            model::RootJoint::floating(Eigen::Vector3d::Constant(-5), Eigen::Vector3d::Constant(5)), dir);
-            device->addUrdfModelFromString("b", objectUrdf("b", geomB),
+            builder.addUrdfModelFromString("b", objectUrdf("b", geomB),
                                            model::RootJoint::floating(Eigen::Vector3d::Constant(-5), Eigen::Vector3d::Constant(5)), dir);
+            device = builder.build();
             scene = std::make_shared<collision::CollisionScene>(device);
         }
         /* q with A at the origin and B at position p, rotation of B given. */
@@ -87,10 +89,11 @@ TEST(Collision, CylinderSphere)
 TEST(Collision, StlMeshFromUrdf)
 {
     // The table top mesh: a 1.2 × 0.8 × 0.04 box, top face at z = 0 of the table frame.
-    auto device = std::make_shared<model::Device>();
-    device->addUrdfModel("table", models + "/table.urdf", model::RootJoint::fixed());
-    device->addUrdfModelFromString("ball", objectUrdf("ball", "<sphere radius='0.05'/>"),
+    model::DeviceBuilder builder;
+    builder.addUrdfModel("table", models + "/table.urdf", model::RootJoint::fixed());
+    builder.addUrdfModelFromString("ball", objectUrdf("ball", "<sphere radius='0.05'/>"),
                                    model::RootJoint::floating(Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2)));
+    const auto device = builder.build();
     auto scene = std::make_shared<collision::CollisionScene>(device);
     collision::CollisionChecker checker(scene);
     Eigen::VectorXd q = device->configurationSpace().neutral();
@@ -113,10 +116,11 @@ TEST(Collision, StlMeshFromUrdf)
 TEST(Collision, ScaledObjMeshMatchesPrimitive)
 {
     // bottle_mesh.urdf: unit cylinder OBJ scaled by (0.03, 0.03, 0.2) → radius 0.03, length 0.2.
-    auto device = std::make_shared<model::Device>();
-    device->addUrdfModel("bottle", models + "/bottle_mesh.urdf", model::RootJoint::fixed());
-    device->addUrdfModelFromString("ball", objectUrdf("ball", "<sphere radius='0.02'/>"),
+    model::DeviceBuilder builder;
+    builder.addUrdfModel("bottle", models + "/bottle_mesh.urdf", model::RootJoint::fixed());
+    builder.addUrdfModelFromString("ball", objectUrdf("ball", "<sphere radius='0.02'/>"),
                                    model::RootJoint::floating(Eigen::Vector3d::Constant(-2), Eigen::Vector3d::Constant(2)));
+    const auto device = builder.build();
     auto scene = std::make_shared<collision::CollisionScene>(device);
     collision::CollisionChecker checker(scene);
     Eigen::VectorXd q = device->configurationSpace().neutral();
@@ -189,10 +193,11 @@ TEST(Collision, UnreadableMeshNamesFile)
 
 TEST(Collision, PairRules)
 {
-    auto device = std::make_shared<model::Device>();
-    device->addUrdfModel("table", models + "/table.urdf", model::RootJoint::fixed());
-    device->addUrdfModel("ur5", models + "/ur5.urdf",
+    model::DeviceBuilder builder;
+    builder.addUrdfModel("table", models + "/table.urdf", model::RootJoint::fixed());
+    builder.addUrdfModel("ur5", models + "/ur5.urdf",
                          model::RootJoint::fixed(model::Transform::fromXyzRpy({0, 0, 0.0}, {0, 0, 0})));
+    const auto device = builder.build();
     collision::CollisionScene scene(device);
     const auto L = [&](const std::string &n) { return device->linkIndex(n); };
     // Adjacent links (one joint apart) are not tested, links two joints apart are.
@@ -211,8 +216,9 @@ TEST(Collision, PairRules)
 
 TEST(Collision, SrdfDisabledPairs)
 {
-    auto device = std::make_shared<model::Device>();
-    device->addUrdfModel("ur5", models + "/ur5.urdf");
+    model::DeviceBuilder builder;
+    builder.addUrdfModel("ur5", models + "/ur5.urdf");
+    const auto device = builder.build();
     auto scene = std::make_shared<collision::CollisionScene>(device);
     const int a = device->linkIndex("ur5/shoulder_link"), b = device->linkIndex("ur5/forearm_link");
     auto tested = [&]() {

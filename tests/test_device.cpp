@@ -155,9 +155,9 @@ namespace
     const char *const kMixedModels[] = {"fixedArm", "planarArm", "floatArm"};
 
     /* Three copies of the mixed tree, one per root type, and extra frames. */
-    Device makeMixedDevice()
+    DeviceConstPtr makeMixedDevice()
     {
-        Device d;
+        DeviceBuilder d;
         d.addUrdfModelFromString("fixedArm", kMixedUrdf, RootJoint::fixed(xyzRpy(0.5, -0.3, 0.2, 0.1, 0.2, 0.3)),
                                  ".", "mixed.urdf");
         d.addUrdfModelFromString(
@@ -172,7 +172,7 @@ namespace
         d.addFrame("floatArm/grip", "floatArm/l_tip", xyzRpy(0.0, 0.05, 0.1, pi / 2, 0, 0));
         d.addFrame("planarArm/handle", "planarArm/base", xyzRpy(0.3, 0, 0, 0, 0, -1.0));
         d.addFrame("marker", "world", xyzRpy(1, 2, 3, 0, 0, 0.5));
-        return d;
+        return d.build();
     }
 
     Vec randomConfiguration(const Device &d, ompl::RNG &rng)
@@ -362,7 +362,8 @@ namespace
 
 TEST(DeviceMixedTree, Structure)
 {
-    const Device d = makeMixedDevice();
+    const DeviceConstPtr device = makeMixedDevice();
+    const Device &d = *device;
     // Per copy: nq = 1 (rev) + 2 (cont) + 1 (pris) + 2 (branch), nv = 4; roots add 0, (4, 3), (7, 6).
     EXPECT_EQ(d.nq(), 3 * 6 + 4 + 7);
     EXPECT_EQ(d.nv(), 3 * 4 + 3 + 6);
@@ -418,7 +419,8 @@ TEST(DeviceMixedTree, Structure)
 TEST(DeviceMixedTree, ForwardKinematicsByHand)
 {
     // Compose the URDF transforms by hand for fixedArm and check a few link poses.
-    const Device d = makeMixedDevice();
+    const DeviceConstPtr device = makeMixedDevice();
+    const Device &d = *device;
     const double qr = 0.7, qc = -2.2, qp = 0.35, qb = 1.3;
     const Vec q = d.configuration({{"fixedArm/j_rev", qr},
                                    {"fixedArm/j_cont", qc},
@@ -452,7 +454,8 @@ TEST(DeviceMixedTree, ForwardKinematicsByHand)
 
 TEST(DeviceMixedTree, RootJointsByHand)
 {
-    const Device d = makeMixedDevice();
+    const DeviceConstPtr device = makeMixedDevice();
+    const Device &d = *device;
     Vec q = d.configurationSpace().neutral();
     // planarArm root: (x, y, cos θ, sin θ); floatArm root: (x, y, z, qx, qy, qz, qw).
     const Joint &pj = d.joints()[d.jointIndex("planarArm/root_joint")];
@@ -475,14 +478,16 @@ TEST(DeviceMixedTree, RootJointsByHand)
 
 TEST(DeviceMixedTree, JacobiansMatchFiniteDifferences)
 {
-    const Device d = makeMixedDevice();
+    const DeviceConstPtr device = makeMixedDevice();
+    const Device &d = *device;
     const int nonZero = checkAllJacobians(d, 100, 31);
     EXPECT_GT(nonZero, 100 * 50);  // most frames move with several degrees of freedom
 }
 
 TEST(DeviceMixedTree, CenterOfMassIsTheMassWeightedMean)
 {
-    const Device d = makeMixedDevice();
+    const DeviceConstPtr device = makeMixedDevice();
+    const Device &d = *device;
     ompl::RNG rng(32);
     DeviceData data(d);
     double M = 0.0;
@@ -506,7 +511,8 @@ TEST(DeviceMixedTree, CenterOfMassIsTheMassWeightedMean)
 
 TEST(DeviceMixedTree, ConfigurationByJointName)
 {
-    const Device d = makeMixedDevice();
+    const DeviceConstPtr device = makeMixedDevice();
+    const Device &d = *device;
     const Vec q = d.configuration({{"planarArm/j_rev", 0.25}, {"floatArm/j_branch", -1.0}});
     const Vec n = d.configurationSpace().neutral();
     const Joint &rev = d.joints()[d.jointIndex("planarArm/j_rev")];
@@ -523,15 +529,17 @@ TEST(DeviceMixedTree, ConfigurationByJointName)
                 HasSubstr("planarArm/root_joint"));
 }
 
-TEST(DeviceMixedTree, DataMustMatchTheDevice)
+TEST(DeviceMixedTree, DataFitsTheDevice)
 {
-    Device d = makeMixedDevice();
-    DeviceData stale(d);
-    d.addFrame("late", "fixedArm/l_tip", Transform());
-    EXPECT_THROW(d.forwardKinematics(d.configurationSpace().neutral(), stale), std::logic_error);
-    DeviceData fresh(d);
-    EXPECT_THROW(d.forwardKinematics(Vec::Zero(d.nq() - 1), fresh), std::logic_error);
-    EXPECT_NO_THROW(d.forwardKinematics(d.configurationSpace().neutral(), fresh));
+    // The device cannot change once built: its data always fits; only a configuration can be wrong.
+    const DeviceConstPtr device = makeMixedDevice();
+    const Device &d = *device;
+    DeviceData data(d);
+    EXPECT_EQ(data.linkPoses.size(), d.links().size());
+    EXPECT_EQ(data.jointFrames.size(), d.joints().size());
+    EXPECT_EQ(data.framePoses.size(), d.frames().size());
+    EXPECT_THROW(d.forwardKinematics(Vec::Zero(d.nq() - 1), data), std::invalid_argument);
+    EXPECT_NO_THROW(d.forwardKinematics(d.configurationSpace().neutral(), data));
 }
 
 /* ======================================================================== (a) each joint type alone */
@@ -557,9 +565,11 @@ namespace
 
 TEST(DeviceSingleJoint, Revolute)
 {
-    Device d;
-    d.addUrdfModelFromString("m", singleJointUrdf("revolute", R"(<origin xyz="1 0 0" rpy="0 0 1.5707963267948966"/>
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", singleJointUrdf("revolute", R"(<origin xyz="1 0 0" rpy="0 0 1.5707963267948966"/>
     <axis xyz="1 0 0"/><limit lower="-1" upper="1.5" effort="1" velocity="1"/>)"));
+    const DeviceConstPtr device = b.build();
+    const Device &d = *device;
     ASSERT_EQ(d.nq(), 1);
     ASSERT_EQ(d.nv(), 1);
     EXPECT_EQ(d.configurationSpace().component(0).lower[0], -1.0);
@@ -581,9 +591,11 @@ TEST(DeviceSingleJoint, Revolute)
 
 TEST(DeviceSingleJoint, Continuous)
 {
-    Device d;
-    d.addUrdfModelFromString("m", singleJointUrdf("continuous", R"(<origin xyz="0 0.5 0" rpy="0.4 0 0"/>
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", singleJointUrdf("continuous", R"(<origin xyz="0 0.5 0" rpy="0.4 0 0"/>
     <axis xyz="0 3 4"/>)"));
+    const DeviceConstPtr device = b.build();
+    const Device &d = *device;
     ASSERT_EQ(d.nq(), 2);
     ASSERT_EQ(d.nv(), 1);
     EXPECT_EQ(d.configurationSpace().component(0).type, ComponentType::SO2);
@@ -593,9 +605,11 @@ TEST(DeviceSingleJoint, Continuous)
 
 TEST(DeviceSingleJoint, Prismatic)
 {
-    Device d;
-    d.addUrdfModelFromString("m", singleJointUrdf("prismatic", R"(<origin xyz="0 0 1" rpy="0 0 1.5707963267948966"/>
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", singleJointUrdf("prismatic", R"(<origin xyz="0 0 1" rpy="0 0 1.5707963267948966"/>
     <axis xyz="0 2 0"/><limit lower="-0.2" upper="0.4" effort="1" velocity="1"/>)"));
+    const DeviceConstPtr device = b.build();
+    const Device &d = *device;
     ASSERT_EQ(d.nq(), 1);
     ASSERT_EQ(d.nv(), 1);
     Vec q(1);
@@ -606,8 +620,10 @@ TEST(DeviceSingleJoint, Prismatic)
 
 TEST(DeviceSingleJoint, Fixed)
 {
-    Device d;
-    d.addUrdfModelFromString("m", singleJointUrdf("fixed", R"(<origin xyz="0.1 0.2 0.3" rpy="0.3 0.2 0.1"/>)"));
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", singleJointUrdf("fixed", R"(<origin xyz="0.1 0.2 0.3" rpy="0.3 0.2 0.1"/>)"));
+    const DeviceConstPtr device = b.build();
+    const Device &d = *device;
     EXPECT_EQ(d.nq(), 0);
     EXPECT_EQ(d.nv(), 0);
     EXPECT_TRUE(d.isStatic(d.linkIndex("m/child")));
@@ -621,9 +637,11 @@ TEST(DeviceSingleJoint, Fixed)
 
 TEST(DeviceSingleJoint, UrdfPlanar)
 {
-    Device d;
-    d.addUrdfModelFromString("m", singleJointUrdf("planar", R"(<origin xyz="0 0 0.5" rpy="1.5707963267948966 0 0"/>
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", singleJointUrdf("planar", R"(<origin xyz="0 0 0.5" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>)"));
+    const DeviceConstPtr device = b.build();
+    const Device &d = *device;
     ASSERT_EQ(d.nq(), 4);
     ASSERT_EQ(d.nv(), 3);
     EXPECT_EQ(d.configurationSpace().component(0).type, ComponentType::Planar);
@@ -635,8 +653,10 @@ TEST(DeviceSingleJoint, UrdfPlanar)
 
 TEST(DeviceSingleJoint, UrdfFloating)
 {
-    Device d;
-    d.addUrdfModelFromString("m", singleJointUrdf("floating", R"(<origin xyz="1 2 3" rpy="0 0 -0.5"/>)"));
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", singleJointUrdf("floating", R"(<origin xyz="1 2 3" rpy="0 0 -0.5"/>)"));
+    const DeviceConstPtr device = b.build();
+    const Device &d = *device;
     ASSERT_EQ(d.nq(), 7);
     ASSERT_EQ(d.nv(), 6);
     EXPECT_EQ(d.configurationSpace().component(0).type, ComponentType::SE3);
@@ -650,10 +670,12 @@ TEST(DeviceSingleJoint, UrdfFloating)
 
 TEST(DeviceSingleJoint, RootPlanar)
 {
-    Device d;
-    d.addUrdfModelFromString("m", singleJointUrdf("fixed", R"(<origin xyz="0.3 0 0"/>)"),
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", singleJointUrdf("fixed", R"(<origin xyz="0.3 0 0"/>)"),
                              RootJoint::planar(Eigen::Vector2d(-3, -3), Eigen::Vector2d(3, 3),
                                                xyzRpy(0, 0, 1, 0, pi / 2, 0)));
+    const DeviceConstPtr device = b.build();
+    const Device &d = *device;
     ASSERT_EQ(d.nq(), 4);
     ASSERT_EQ(d.nv(), 3);
     Vec q(4);
@@ -665,10 +687,12 @@ TEST(DeviceSingleJoint, RootPlanar)
 
 TEST(DeviceSingleJoint, RootFloating)
 {
-    Device d;
-    d.addUrdfModelFromString("m", singleJointUrdf("fixed", R"(<origin xyz="0 0.3 0"/>)"),
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", singleJointUrdf("fixed", R"(<origin xyz="0 0.3 0"/>)"),
                              RootJoint::floating(Eigen::Vector3d(-3, -3, -3), Eigen::Vector3d(3, 3, 3),
                                                  xyzRpy(0.5, 0, 0, 0, 0, pi / 2)));
+    const DeviceConstPtr device = b.build();
+    const Device &d = *device;
     ASSERT_EQ(d.nq(), 7);
     ASSERT_EQ(d.nv(), 6);
     const Eigen::Quaterniond r(Eigen::AngleAxisd(3.0, Eigen::Vector3d(1, 1, 0).normalized()));
@@ -688,8 +712,10 @@ TEST(DeviceSingleJoint, UrdfWorldRootLink)
   <joint name="j" type="revolute"><parent link="world"/><child link="arm"/>
     <origin xyz="0 0 1"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
 </robot>)";
-    Device d;
-    d.addUrdfModelFromString("m", urdf, RootJoint::fixed(xyzRpy(5, 0, 0, 0, 0, 0)));
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", urdf, RootJoint::fixed(xyzRpy(5, 0, 0, 0, 0, 0)));
+    const DeviceConstPtr device = b.build();
+    const Device &d = *device;
     EXPECT_EQ(d.links().size(), 2u);  // world and m/arm
     EXPECT_EQ(d.nq(), 1);
     DeviceData data(d);
@@ -698,15 +724,15 @@ TEST(DeviceSingleJoint, UrdfWorldRootLink)
     d.forwardKinematics(q, data);
     EXPECT_TRUE(samePose(data.linkPoses[d.linkIndex("m/arm")], Transform(Rz(0.5), Eigen::Vector3d(5, 0, 1)), 1e-15));
     checkAllJacobians(d, 20, 42);
-    Device e;
+    DeviceBuilder e;
     EXPECT_THAT(errorMessage([&] {
                     e.addUrdfModelFromString("m", urdf, RootJoint::floating(Eigen::Vector3d::Zero(),
                                                                             Eigen::Vector3d::Ones()),
                                              ".", "world_root.urdf");
                 }),
                 HasSubstr("world_root.urdf"));
-    EXPECT_EQ(e.links().size(), 1u);
-    EXPECT_TRUE(e.models().empty());
+    EXPECT_EQ(e.device().links().size(), 1u);
+    EXPECT_TRUE(e.device().models().empty());
 }
 
 /* ======================================================================== (b) UR5 against DH */
@@ -749,18 +775,19 @@ namespace
         return data.framePoses[d.frameIndex("ur5/base_link")].inverse() * data.framePoses[d.frameIndex("ur5/tool0")];
     }
 
-    Device makeUr5()
+    DeviceConstPtr makeUr5()
     {
-        Device d;
+        DeviceBuilder d;
         // Mounted away from the world origin, so that "relative to base_link" matters.
         d.addUrdfModel("ur5", modelPath("ur5.urdf"), RootJoint::fixed(xyzRpy(0.4, -0.2, 0.75, 0.0, 0.1, 0.8)));
-        return d;
+        return d.build();
     }
 }  // namespace
 
 TEST(DeviceUr5, LoadsAsSixRevoluteJoints)
 {
-    const Device d = makeUr5();
+    const DeviceConstPtr device = makeUr5();
+    const Device &d = *device;
     EXPECT_EQ(d.nq(), 6);
     EXPECT_EQ(d.nv(), 6);
     for (const char *name : kUr5Joints)
@@ -772,7 +799,8 @@ TEST(DeviceUr5, LoadsAsSixRevoluteJoints)
 
 TEST(DeviceUr5, ForwardKinematicsMatchesDH)
 {
-    const Device d = makeUr5();
+    const DeviceConstPtr device = makeUr5();
+    const Device &d = *device;
     DeviceData data(d);
     const std::vector<std::array<double, 6>> configs = {{0, 0, 0, 0, 0, 0},
                                                         {0.3, -1.2, 1.8, -0.4, 2.1, -2.9},
@@ -796,7 +824,8 @@ TEST(DeviceUr5, ForwardKinematicsMatchesDH)
 
 TEST(DeviceUr5, ToolPoseByHand)
 {
-    const Device d = makeUr5();
+    const DeviceConstPtr device = makeUr5();
+    const Device &d = *device;
     DeviceData data(d);
     // θ = 0: A1..A6 reduce to Tz(d1) Rx(π/2) Tx(a2) Tx(a3) Tz(d4) Rx(π/2) Tz(d5) Rx(-π/2) Tz(d6):
     // x = a2 + a3, y = -(d4 + d6) (z of frames 1-3 is base -y, of frame 5 again -y),
@@ -828,7 +857,8 @@ TEST(DeviceUr5, ToolPoseByHand)
 
 TEST(DeviceUr5, JacobiansMatchFiniteDifferences)
 {
-    const Device d = makeUr5();
+    const DeviceConstPtr device = makeUr5();
+    const Device &d = *device;
     EXPECT_GT(checkAllJacobians(d, 30, 52), 0);
 }
 
@@ -844,9 +874,9 @@ namespace
 </robot>)";
 
     /* A device with one good model, to check that failures leave it unchanged. */
-    Device makeBaseDevice()
+    DeviceBuilder makeBaseDevice()
     {
-        Device d;
+        DeviceBuilder d;
         d.addUrdfModelFromString("good", kGoodSmall, RootJoint::floating(-Eigen::Vector3d::Ones(),
                                                                          Eigen::Vector3d::Ones()));
         return d;
@@ -858,11 +888,12 @@ namespace
                             const std::vector<std::string> &needles, const RootJoint &root = RootJoint())
     {
         SCOPED_TRACE(fileName);
-        Device d = makeBaseDevice();
+        DeviceBuilder b = makeBaseDevice();
+        const Device &d = b.device();
         const DeviceShape before(d);
         DeviceData data(d);
         const std::string path = writeTempFile(fileName, urdf);
-        const std::string msg = errorMessage([&] { d.addUrdfModel("bad", path, root); });
+        const std::string msg = errorMessage([&] { b.addUrdfModel("bad", path, root); });
         std::remove(path.c_str());
         EXPECT_THAT(msg, HasSubstr(path));
         EXPECT_THAT(msg, HasSubstr("'bad'"));
@@ -873,17 +904,18 @@ namespace
         EXPECT_EQ(d.findJoint("bad/root_joint"), -1);
         // The old workspace still fits and the name "bad" is free again.
         EXPECT_NO_THROW(d.forwardKinematics(d.configurationSpace().neutral(), data));
-        EXPECT_NO_THROW(d.addUrdfModelFromString("bad", kGoodSmall));
+        EXPECT_NO_THROW(b.addUrdfModelFromString("bad", kGoodSmall));
         EXPECT_EQ(d.nq(), before.nq + 1);
     }
 }  // namespace
 
 TEST(DeviceBadInput, MissingFile)
 {
-    Device d = makeBaseDevice();
+    DeviceBuilder b = makeBaseDevice();
+    const Device &d = b.device();
     const DeviceShape before(d);
     const std::string path = ::testing::TempDir() + "no_such_dir/missing.urdf";
-    const std::string msg = errorMessage([&] { d.addUrdfModel("m", path); });
+    const std::string msg = errorMessage([&] { b.addUrdfModel("m", path); });
     EXPECT_THAT(msg, HasSubstr(path));
     EXPECT_THAT(msg, HasSubstr("cannot open"));
     EXPECT_EQ(DeviceShape(d), before);
@@ -900,7 +932,7 @@ TEST(DeviceBadInput, MalformedXmlNamesTheLine)
     expectRejectedFile("mismatched.urdf",
                        "<?xml version=\"1.0\"?>\n<robot name=\"x\">\n  <link name=\"a\">\n  </lnk>\n</robot>\n",
                        {"malformed XML", "line 3"});
-    Device d;
+    DeviceBuilder d;
     EXPECT_THAT(errorMessage([&] { d.addUrdfModelFromString("m", "<robot><link name=\"a\"/>", RootJoint(), ".",
                                                             "unclosed.urdf"); }),
                 HasSubstr("unclosed.urdf"));
@@ -984,8 +1016,8 @@ TEST(DeviceBadInput, BadRootJointType)
 
 TEST(DeviceBadInput, FrameOnUnknownLink)
 {
-    Device d = makeBaseDevice();
-    const std::size_t frames = d.frames().size();
+    DeviceBuilder d = makeBaseDevice();
+    const std::size_t frames = d.device().frames().size();
     std::string msg = errorMessage([&] { d.addFrame("gripper", "good/no_such_link", Transform()); });
     EXPECT_THAT(msg, HasSubstr("'gripper'"));
     EXPECT_THAT(msg, HasSubstr("'good/no_such_link'"));
@@ -996,20 +1028,21 @@ TEST(DeviceBadInput, FrameOnUnknownLink)
     msg = errorMessage(
         [&] { d.addFrame("squashed", "good/a", Transform(2.0 * Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero())); });
     EXPECT_THAT(msg, HasSubstr("'squashed'"));
-    EXPECT_EQ(d.frames().size(), frames);
-    EXPECT_EQ(d.findFrame("gripper"), -1);
+    EXPECT_EQ(d.device().frames().size(), frames);
+    EXPECT_EQ(d.device().findFrame("gripper"), -1);
     EXPECT_GE(d.addFrame("gripper", "good/b", Transform()), 0);
 }
 
 TEST(DeviceBadInput, DuplicateModelName)
 {
-    Device d = makeBaseDevice();
+    DeviceBuilder b = makeBaseDevice();
+    const Device &d = b.device();
     const DeviceShape before(d);
-    const std::string msg = errorMessage([&] { d.addUrdfModelFromString("good", kGoodSmall, RootJoint(), ".", "again.urdf"); });
+    const std::string msg = errorMessage([&] { b.addUrdfModelFromString("good", kGoodSmall, RootJoint(), ".", "again.urdf"); });
     EXPECT_THAT(msg, HasSubstr("'good'"));
     EXPECT_THAT(msg, HasSubstr("again.urdf"));
     EXPECT_THAT(msg, HasSubstr("already"));
     EXPECT_EQ(DeviceShape(d), before);
-    EXPECT_THAT(errorMessage([&] { d.addUrdfModelFromString("a/b", kGoodSmall); }), HasSubstr("'a/b'"));
+    EXPECT_THAT(errorMessage([&] { b.addUrdfModelFromString("a/b", kGoodSmall); }), HasSubstr("'a/b'"));
     EXPECT_EQ(DeviceShape(d), before);
 }

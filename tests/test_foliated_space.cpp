@@ -25,7 +25,7 @@ namespace
 
     struct BoxOnTable
     {
-        model::DevicePtr device = std::make_shared<model::Device>();
+        model::DeviceConstPtr device;
         collision::CollisionScenePtr scene;
         std::shared_ptr<const model::ConfigurationSpace> cs;
         constraints::ConstraintSet placement;
@@ -35,12 +35,14 @@ namespace
         BoxOnTable()
         {
             const std::string dir = demos::modelDirectory();
-            device->addUrdfModel("table", dir + "/table.urdf",
+            model::DeviceBuilder builder;
+            builder.addUrdfModel("table", dir + "/table.urdf",
                                  model::RootJoint::fixed(model::Transform::fromXyzRpy({0, 0, tableHeight}, {0, 0, 0})));
-            device->addUrdfModel("pillar", dir + "/pillar.urdf",
+            builder.addUrdfModel("pillar", dir + "/pillar.urdf",
                                  model::RootJoint::fixed(model::Transform::fromXyzRpy({0, 0, tableHeight}, {0, 0, 0})));
-            device->addUrdfModel("box", dir + "/box.urdf",
+            builder.addUrdfModel("box", dir + "/box.urdf",
                                  model::RootJoint::floating({-0.6, -0.4, 0.5}, {0.6, 0.4, 1.2}));
+            device = builder.build();
             scene = std::make_shared<collision::CollisionScene>(device);
             cs = std::shared_ptr<const model::ConfigurationSpace>(device, &device->configurationSpace());
             boxJoint = device->jointIndex("box/root_joint");

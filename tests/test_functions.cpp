@@ -35,7 +35,8 @@ using namespace ompl_manip;
 using namespace ompl_manip::constraints;
 using model::ConfigurationSpace;
 using model::Device;
-using model::DevicePtr;
+using model::DeviceBuilder;
+using model::DeviceConstPtr;
 using model::RootJoint;
 using model::Transform;
 using testing::HasSubstr;
@@ -170,7 +171,7 @@ namespace
        some relative rotations are the identity or a rotation of π − 1e-6 there. */
     struct Mixed
     {
-        DevicePtr device;
+        DeviceConstPtr device;
         Vec q0;
         int gripper, forearm, wrist1, shoulder, box, boxHandle;
         int nearIdentity, nearPi;            // on ur5/wrist_2_link, relative to ur5/forearm_link
@@ -182,17 +183,18 @@ namespace
     {
         static const Mixed m = [] {
             Mixed m;
-            auto d = std::make_shared<Device>();
-            d->addUrdfModel("ur5", modelDir() + "/ur5.urdf",
-                            RootJoint::fixed(Transform::fromXyzRpy({0.1, -0.2, 0.7}, {0.1, -0.2, 0.3})));
-            d->addUrdfModel("box", modelDir() + "/box.urdf",
-                            RootJoint::floating(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1.5, 1, 2),
-                                                Transform::fromXyzRpy({0.2, 0.3, 0.1}, {0.3, 0.2, -0.4})));
-            d->addUrdfModel("planar3", modelDir() + "/planar3.urdf",
-                            RootJoint::fixed(Transform::fromXyzRpy({-0.5, 0.4, 0.2}, {0.2, 0.0, 0.5})));
-            m.gripper = d->addFrame("ur5/gripper", "ur5/gripper_link", demos::ur5GripperPlacement());
-            m.boxHandle = d->addFrame("box/handle", "box/base_link",
-                                      Transform::fromXyzRpy({0.03, 0.0, 0.01}, {0.5, -0.3, 1.0}));
+            DeviceBuilder b;
+            const Device *d = &b.device();  // look-ups while building
+            b.addUrdfModel("ur5", modelDir() + "/ur5.urdf",
+                           RootJoint::fixed(Transform::fromXyzRpy({0.1, -0.2, 0.7}, {0.1, -0.2, 0.3})));
+            b.addUrdfModel("box", modelDir() + "/box.urdf",
+                           RootJoint::floating(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1.5, 1, 2),
+                                               Transform::fromXyzRpy({0.2, 0.3, 0.1}, {0.3, 0.2, -0.4})));
+            b.addUrdfModel("planar3", modelDir() + "/planar3.urdf",
+                           RootJoint::fixed(Transform::fromXyzRpy({-0.5, 0.4, 0.2}, {0.2, 0.0, 0.5})));
+            m.gripper = b.addFrame("ur5/gripper", "ur5/gripper_link", demos::ur5GripperPlacement());
+            m.boxHandle = b.addFrame("box/handle", "box/base_link",
+                                     Transform::fromXyzRpy({0.03, 0.0, 0.01}, {0.5, -0.3, 1.0}));
 
             ompl::RNG rng(7);
             m.q0.resize(d->nq());
@@ -204,17 +206,17 @@ namespace
                             fa = pose("ur5/forearm_link"), gl = pose("ur5/gripper_link"), bx = pose("box/base_link");
             const auto rot = [](const Eigen::Matrix3d &R) { return Transform(R, Eigen::Vector3d::Zero()); };
             const double a = pi - 1e-6;
-            m.nearIdentity = d->addFrame("near_identity", "ur5/wrist_2_link",
-                                         w2.inverse() * fa * Transform(Eigen::Matrix3d::Identity(), {0.01, 0.02, 0.03}));
-            m.nearPi = d->addFrame("near_pi", "ur5/wrist_2_link", w2.inverse() * fa * rot(Raxis({1, 2, 3}, a)));
-            m.worldNearIdentity = d->addFrame("world_near_identity", "ur5/wrist_3_link", w3.inverse());
-            m.worldNearPi = d->addFrame("world_near_pi", "ur5/wrist_3_link", w3.inverse() * rot(Raxis({-1, 0.5, 2}, a)));
-            m.boxNearPi = d->addFrame("box_near_pi", "ur5/gripper_link", gl.inverse() * bx * rot(Raxis({0.3, -1, 0.2}, a)));
+            m.nearIdentity = b.addFrame("near_identity", "ur5/wrist_2_link",
+                                        w2.inverse() * fa * Transform(Eigen::Matrix3d::Identity(), {0.01, 0.02, 0.03}));
+            m.nearPi = b.addFrame("near_pi", "ur5/wrist_2_link", w2.inverse() * fa * rot(Raxis({1, 2, 3}, a)));
+            m.worldNearIdentity = b.addFrame("world_near_identity", "ur5/wrist_3_link", w3.inverse());
+            m.worldNearPi = b.addFrame("world_near_pi", "ur5/wrist_3_link", w3.inverse() * rot(Raxis({-1, 0.5, 2}, a)));
+            m.boxNearPi = b.addFrame("box_near_pi", "ur5/gripper_link", gl.inverse() * bx * rot(Raxis({0.3, -1, 0.2}, a)));
             m.forearm = d->frameIndex("ur5/forearm_link");
             m.wrist1 = d->frameIndex("ur5/wrist_1_link");
             m.shoulder = d->frameIndex("ur5/shoulder_link");
             m.box = d->frameIndex("box/base_link");
-            m.device = d;
+            m.device = b.build();
             return m;
         }();
         return m;
@@ -374,8 +376,9 @@ TEST(FunctionLipschitz, UserValueOverridesAndZeroIsAValue)
 
 TEST(FunctionValue, PlanarArmByHand)
 {
-    auto d = std::make_shared<Device>();
-    d->addUrdfModel("p", modelDir() + "/planar3.urdf");
+    DeviceBuilder b;
+    b.addUrdfModel("p", modelDir() + "/planar3.urdf");
+    const DeviceConstPtr d = b.build();
     const int hand = d->frameIndex("p/hand"), link1 = d->frameIndex("p/link1");
     RelativePosition world("world", d, -1, hand), inLink1("inLink1", d, link1, hand);
     RelativeOrientation ori("ori", d, link1, hand);
@@ -910,16 +913,18 @@ namespace
 
 TEST(AppendixA, Ur5GripperWorldForm)
 {
-    auto d = std::make_shared<Device>();
-    d->addUrdfModel("ur5", modelDir() + "/ur5.urdf");
-    const int g = d->addFrame("ur5/gripper", "ur5/gripper_link", demos::ur5GripperPlacement());
+    DeviceBuilder b;
+    b.addUrdfModel("ur5", modelDir() + "/ur5.urdf");
+    const int g = b.addFrame("ur5/gripper", "ur5/gripper_link", demos::ur5GripperPlacement());
+    const DeviceConstPtr d = b.build();
     checkBound(RelativeTransformation("ur5 gripper", d, -1, g), d->configurationSpace(), "UR5 gripper", 51);
 }
 
 TEST(AppendixA, Arm7ToolWorldForm)
 {
-    auto d = std::make_shared<Device>();
-    d->addUrdfModel("arm7", modelDir() + "/arm7.urdf");
+    DeviceBuilder b;
+    b.addUrdfModel("arm7", modelDir() + "/arm7.urdf");
+    const DeviceConstPtr d = b.build();
     checkBound(RelativeTransformation("arm7 tool0", d, -1, d->frameIndex("arm7/tool0")), d->configurationSpace(),
                "arm7 tool0", 52);
 }
@@ -929,12 +934,13 @@ TEST(AppendixA, RelativeFormsAndCenterOfMass)
     // Beyond the world form: relative frames (the joints of frame A's chain act on the relative
     // pose as an inverted chain), a free-floating box 10 m from the arm's base (the static distance
     // between the two chains belongs to L: without it K = 17.2 < ‖H‖_F = 23.0), and the COM.
-    auto d = std::make_shared<Device>();
-    d->addUrdfModel("ur5", modelDir() + "/ur5.urdf");
-    d->addUrdfModel("box", modelDir() + "/box.urdf",
-                    RootJoint::floating(Eigen::Vector3d::Constant(-0.1), Eigen::Vector3d::Constant(0.1),
-                                        Transform::fromXyzRpy({10.0, 0.0, 0.0}, {0, 0, 0})));
-    const int g = d->addFrame("ur5/gripper", "ur5/gripper_link", demos::ur5GripperPlacement());
+    DeviceBuilder b;
+    b.addUrdfModel("ur5", modelDir() + "/ur5.urdf");
+    b.addUrdfModel("box", modelDir() + "/box.urdf",
+                   RootJoint::floating(Eigen::Vector3d::Constant(-0.1), Eigen::Vector3d::Constant(0.1),
+                                       Transform::fromXyzRpy({10.0, 0.0, 0.0}, {0, 0, 0})));
+    const int g = b.addFrame("ur5/gripper", "ur5/gripper_link", demos::ur5GripperPlacement());
+    const DeviceConstPtr d = b.build();
     const auto &space = d->configurationSpace();
     checkBound(RelativeTransformation("gripper in forearm", d, d->frameIndex("ur5/forearm_link"), g), space,
                "UR5 gripper in forearm", 53);
@@ -949,13 +955,15 @@ TEST(AppendixA, FloatingObjectWithAFarFrame)
 {
     // The end of a long object (a 5 m beam, frame 2.5 m from the origin of its floating joint):
     // the frame velocity ω × r depends on the rotation, ‖H‖_F = 2‖r‖ (the SO(3)-SO(3) diagonal).
-    auto d = std::make_shared<Device>();
-    d->addUrdfModel("box", modelDir() + "/box.urdf",
-                    RootJoint::floating(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1)));
-    const int end = d->addFrame("box/end", "box/base_link", Transform(Eigen::Matrix3d::Identity(), {2.5, 0, 0}));
+    DeviceBuilder b;
+    b.addUrdfModel("box", modelDir() + "/box.urdf",
+                   RootJoint::floating(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1)));
+    const int end = b.addFrame("box/end", "box/base_link", Transform(Eigen::Matrix3d::Identity(), {2.5, 0, 0}));
+    const int fixed = b.addFrame("fixed", "world", Transform());
+    const DeviceConstPtr d = b.build();
     checkBound(RelativeTransformation("beam end", d, -1, end), d->configurationSpace(), "floating beam end", 57);
     RelativeTransformation rigid("beam end in box", d, d->frameIndex("box/base_link"), end);
     EXPECT_EQ(rigid.lipschitzConstant(), 0.0);  // rigidly attached: no joint between the frames
-    checkBound(RelativeTransformation("world in beam end", d, end, d->addFrame("fixed", "world", Transform())),
+    checkBound(RelativeTransformation("world in beam end", d, end, fixed),
                d->configurationSpace(), "world origin in the beam end frame", 59);
 }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <set>
+#include <utility>
 
 using namespace ompl_manip;
 using affordance::Guidance;
@@ -42,22 +43,29 @@ namespace
         return h;
     }
 
+    /** The models of World, without any frame of their documentation. */
+    model::DeviceBuilder worldModels()
+    {
+        model::DeviceBuilder builder;
+        builder.addUrdfModel("table", models + "/table.urdf",
+                             model::RootJoint::fixed(model::Transform::fromXyzRpy({0.2, 0, 0.75}, {0, 0, 0})));
+        builder.addUrdfModel("ur5", models + "/ur5.urdf",
+                             model::RootJoint::fixed(model::Transform::fromXyzRpy({-0.25, 0, 0.75}, {0, 0, 3.14159})));
+        builder.addUrdfModel("box", models + "/box.urdf", model::RootJoint::floating({-1, -1, 0.5}, {1, 1, 2}));
+        return builder;
+    }
+
     /** The UR5-like arm, a table and a box on it; one gripper, `handles` on the box, one contact
-        surface under the box and one on the table. */
+        surface under the box and one on the table. The documentation's frames are added while
+        building the device; the factory only looks them up. */
     struct World
     {
-        model::DevicePtr device = std::make_shared<model::Device>();
+        std::vector<std::pair<std::string, affordance::Documentation>> documentation;
+        model::DeviceConstPtr device;
         std::shared_ptr<affordance::GraphFactory> factory;
 
         explicit World(std::vector<affordance::Handle> handles, bool secondGripper = false)
         {
-            device->addUrdfModel("table", models + "/table.urdf",
-                                 model::RootJoint::fixed(model::Transform::fromXyzRpy({0.2, 0, 0.75}, {0, 0, 0})));
-            device->addUrdfModel("ur5", models + "/ur5.urdf",
-                                 model::RootJoint::fixed(model::Transform::fromXyzRpy({-0.25, 0, 0.75}, {0, 0, 3.14159})));
-            device->addUrdfModel("box", models + "/box.urdf",
-                                 model::RootJoint::floating({-1, -1, 0.5}, {1, 1, 2}));
-            factory = std::make_shared<affordance::GraphFactory>(device);
             affordance::Documentation ur5;
             ur5.file = "ur5.srdf";
             affordance::Gripper g;
@@ -72,16 +80,22 @@ namespace
                 g.link = "wrist_2_link";
                 ur5.grippers.push_back(g);
             }
-            factory->addDocumentation("ur5", ur5);
             affordance::Documentation box;
             box.file = "box.srdf";
             box.handles = std::move(handles);
             box.contacts.push_back(square("bottom", "base_link", 0.02, -0.03, false));
-            factory->addDocumentation("box", box);
             affordance::Documentation table;
             table.file = "table.srdf";
             table.contacts.push_back(square("top", "base_link", 0.5, 0.0, true));
-            factory->addDocumentation("table", table);
+            documentation = {{"ur5", ur5}, {"box", box}, {"table", table}};
+
+            model::DeviceBuilder builder = worldModels();
+            for (const auto &d : documentation)
+                affordance::addDocumentationFrames(builder, d.first, d.second);
+            device = builder.build();
+            factory = std::make_shared<affordance::GraphFactory>(device);
+            for (const auto &d : documentation)
+                factory->addDocumentation(d.first, d.second);
         }
 
         graph::ConstraintGraphPtr build(Guidance guidance, bool cf = true) const
@@ -142,6 +156,21 @@ namespace
         g.clearance = 0.04;
         ur5.grippers.push_back(g);
         return ur5;
+    }
+
+    template <typename F>
+    std::string errorMessage(F f)
+    {
+        try
+        {
+            f();
+        }
+        catch (const std::exception &e)
+        {
+            return e.what();
+        }
+        ADD_FAILURE() << "no exception";
+        return "";
     }
 
     const std::string G = "ur5/gripper > box/handle";
@@ -309,23 +338,26 @@ TEST(GraphFactory, TwoGrippersOnOneObjectUseThePregraspOnlyChain)
 TEST(GraphFactory, ArticulatedObjectIsAlwaysPlaced)
 {
     // A drawer: fixed root, a prismatic joint, a handle on the sliding link, no contact surface.
-    auto device = std::make_shared<model::Device>();
-    device->addUrdfModel("ur5", models + "/ur5.urdf");
-    device->addUrdfModelFromString(
+    model::DeviceBuilder builder;
+    builder.addUrdfModel("ur5", models + "/ur5.urdf");
+    builder.addUrdfModelFromString(
         "drawer",
         "<robot name='drawer'><link name='base_link'/><link name='slide'>"
         "<collision><geometry><box size='0.2 0.2 0.05'/></geometry></collision></link>"
         "<joint name='slide_joint' type='prismatic'><parent link='base_link'/><child link='slide'/>"
         "<axis xyz='1 0 0'/><limit lower='0' upper='0.3' effort='1' velocity='1'/></joint></robot>",
         model::RootJoint::fixed(model::Transform::fromXyzRpy({0.5, 0, 0.5}, {0, 0, 0})));
-    affordance::GraphFactory factory(device);
     const affordance::Documentation ur5 = ur5Documentation();
-    factory.addDocumentation("ur5", ur5);
     affordance::Documentation drawer;
     drawer.file = "drawer.srdf";
     affordance::Handle h = handle("knob", affordance::HandleType::Fixed);
     h.link = "slide";
     drawer.handles.push_back(h);
+    affordance::addDocumentationFrames(builder, "ur5", ur5);
+    affordance::addDocumentationFrames(builder, "drawer", drawer);
+    const auto device = builder.build();
+    affordance::GraphFactory factory(device);
+    factory.addDocumentation("ur5", ur5);
     factory.addDocumentation("drawer", drawer);
     EXPECT_FALSE(factory.placeable("drawer"));
     affordance::GraphFactoryOptions o;
@@ -345,18 +377,19 @@ TEST(GraphFactory, ArticulatedObjectIsAlwaysPlaced)
 
 TEST(GraphFactory, InconsistentDocumentationIsRejected)
 {
-    auto device = std::make_shared<model::Device>();
-    device->addUrdfModel("box", models + "/box.urdf", model::RootJoint::floating({-1, -1, 0}, {1, 1, 1}));
-    device->addUrdfModel("ur5", models + "/ur5.urdf");
-    affordance::GraphFactory factory(device);
+    model::DeviceBuilder builder;
+    builder.addUrdfModel("box", models + "/box.urdf", model::RootJoint::floating({-1, -1, 0}, {1, 1, 1}));
+    builder.addUrdfModel("ur5", models + "/ur5.urdf");
     affordance::Documentation bad;
     bad.file = "box.srdf";
     affordance::Handle h = handle("handle", affordance::HandleType::Axial);
     h.link = "lid_link";
     bad.handles.push_back(h);
+    bad.contacts.push_back(square("bottom", "base_link", 0.02, -0.03, false));  // good, checked before adding
+    const std::size_t frames = builder.device().frames().size();
     try
     {
-        factory.addDocumentation("box", bad);
+        affordance::addDocumentationFrames(builder, "box", bad);
         FAIL() << "unknown link accepted";
     }
     catch (const affordance::DocumentationError &e)
@@ -365,22 +398,45 @@ TEST(GraphFactory, InconsistentDocumentationIsRejected)
         EXPECT_THAT(e.what(), HasSubstr("<handle name=\"handle\">"));
         EXPECT_THAT(e.what(), HasSubstr("lid_link"));
     }
-    EXPECT_EQ(device->findFrame("box/handle"), -1);  // nothing added by the rejected file
+    // Nothing added by the rejected file.
+    EXPECT_EQ(builder.device().findFrame("box/handle"), -1);
+    EXPECT_EQ(builder.device().findFrame("box/bottom"), -1);
+    EXPECT_EQ(builder.device().frames().size(), frames);
     try
     {
-        factory.addDocumentation("crate", affordance::Documentation());
+        affordance::addDocumentationFrames(builder, "crate", affordance::Documentation());
         FAIL() << "unknown model accepted";
     }
     catch (const affordance::DocumentationError &e)
     {
         EXPECT_THAT(e.what(), HasSubstr("crate"));
     }
+    // A name used twice, a gripper named after a link (its frame exists), a clearance <= 0.
+    affordance::Documentation twice = ur5Documentation();
+    twice.file = "ur5.srdf";
+    twice.grippers.push_back(twice.grippers.front());
+    EXPECT_THAT(errorMessage([&] { affordance::addDocumentationFrames(builder, "ur5", twice); }),
+                HasSubstr("name used twice"));
+    affordance::Documentation clash = ur5Documentation();
+    clash.grippers.front().name = "wrist_3_link";
+    EXPECT_THAT(errorMessage([&] { affordance::addDocumentationFrames(builder, "ur5", clash); }),
+                HasSubstr("\"ur5/wrist_3_link\" is already used"));
+    affordance::Documentation noClearance = ur5Documentation();
+    noClearance.grippers.front().clearance = 0.0;
+    EXPECT_THAT(errorMessage([&] { affordance::addDocumentationFrames(builder, "ur5", noClearance); }),
+                HasSubstr("clearance"));
+    EXPECT_EQ(builder.device().frames().size(), frames);
+
     // A floating object with a handle but no contact surface cannot be placed.
     affordance::Documentation noContact;
     noContact.file = "box.srdf";
     noContact.handles.push_back(handle("handle", affordance::HandleType::Axial));
-    factory.addDocumentation("box", noContact);
     const affordance::Documentation ur5 = ur5Documentation();
+    affordance::addDocumentationFrames(builder, "box", noContact);
+    affordance::addDocumentationFrames(builder, "ur5", ur5);
+    const auto device = builder.build();
+    affordance::GraphFactory factory(device);
+    factory.addDocumentation("box", noContact);
     factory.addDocumentation("ur5", ur5);
     try
     {
@@ -393,4 +449,5 @@ TEST(GraphFactory, InconsistentDocumentationIsRejected)
         EXPECT_THAT(e.what(), HasSubstr("contact surface"));
     }
     EXPECT_THROW(factory.addDocumentation("ur5", ur5), affordance::DocumentationError);  // twice
+    EXPECT_THROW(factory.addDocumentation("crate", affordance::Documentation()), affordance::DocumentationError);
 }

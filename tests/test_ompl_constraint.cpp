@@ -369,8 +369,9 @@ TEST(OmplFunction, RoundTripThroughOmplConstraint)
 TEST(OmplConstraint, RefusesANonVectorSpace)
 {
     // The planar arm's first joint is continuous: an SO(2) component (q = cos θ, sin θ).
-    auto device = std::make_shared<model::Device>();
-    device->addUrdfModel("p", std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/planar3.urdf");
+    model::DeviceBuilder builder;
+    builder.addUrdfModel("p", std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/planar3.urdf");
+    const auto device = builder.build();
     ASSERT_FALSE(device->configurationSpace().isVectorSpace());
     ConstraintSet set;
     set.add(std::make_shared<Constraint>(

@@ -256,7 +256,7 @@ namespace ompl_manip
         ConstrainedProblem ur5WeldingProblem()
         {
             auto scene = demos::makeUr5TableScene(false);
-            const model::DevicePtr device = scene.device;
+            const model::DeviceConstPtr device = scene.device;
             auto cs = std::shared_ptr<const model::ConfigurationSpace>(device, &device->configurationSpace());
             if (!cs->isVectorSpace() || cs->nq() != 6)
                 throw ompl::Exception("ur5WeldingProblem: expected the six revolute joints of the UR5 table scene");

@@ -30,19 +30,20 @@ namespace ompl_manip
         {
             const std::string dir = modelDirectory();
             Ur5TableScene s;
-            s.device = std::make_shared<model::Device>();
-            auto &d = *s.device;
-            d.addUrdfModel("table", dir + "/table.urdf",
+            model::DeviceBuilder b;
+            b.addUrdfModel("table", dir + "/table.urdf",
                            model::RootJoint::fixed(model::Transform::fromXyzRpy({0.2, 0.0, tableHeight}, {0, 0, 0})));
             // Base on the table top near its -x edge, yawed by π so that the DH "stretched" pose points to +x.
-            d.addUrdfModel("ur5", dir + "/ur5.urdf",
+            b.addUrdfModel("ur5", dir + "/ur5.urdf",
                            model::RootJoint::fixed(model::Transform::fromXyzRpy({-0.25, 0.0, tableHeight}, {0, 0, pi})));
-            d.addUrdfModel("pillar", dir + "/pillar.urdf",
+            b.addUrdfModel("pillar", dir + "/pillar.urdf",
                            model::RootJoint::fixed(model::Transform::fromXyzRpy({0.3, 0.0, tableHeight}, {0, 0, 0})));
             if (withHeldBox)
-                d.addUrdfModel("box", dir + "/box.urdf",
+                b.addUrdfModel("box", dir + "/box.urdf",
                                model::RootJoint::floating({-1.0, -1.0, 0.0}, {1.5, 1.0, 2.0}));
-            s.gripperFrame = d.addFrame("ur5/gripper", "ur5/gripper_link", ur5GripperPlacement());
+            s.gripperFrame = b.addFrame("ur5/gripper", "ur5/gripper_link", ur5GripperPlacement());
+            s.device = b.build();
+            const model::Device &d = *s.device;
             s.collision = std::make_shared<collision::CollisionScene>(s.device);
             if (withHeldBox)
                 for (const auto &link : d.links())

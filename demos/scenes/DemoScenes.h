@@ -25,7 +25,7 @@ namespace ompl_manip
             gripper frame is "ur5/gripper". */
         struct Ur5TableScene
         {
-            model::DevicePtr device;
+            model::DeviceConstPtr device;
             collision::CollisionScenePtr collision;
             int gripperFrame{-1};
             Eigen::VectorXd start;  ///< arm left of the pillar (box, if any, held in the gripper)

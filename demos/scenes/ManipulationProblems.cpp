@@ -21,7 +21,7 @@ namespace ompl_manip
             using constraints::Constraint;
             using constraints::ConstraintSet;
 
-            std::shared_ptr<const model::ConfigurationSpace> spaceOf(const model::DevicePtr &device)
+            std::shared_ptr<const model::ConfigurationSpace> spaceOf(const model::DeviceConstPtr &device)
             {
                 return std::shared_ptr<const model::ConfigurationSpace>(device, &device->configurationSpace());
             }
@@ -46,7 +46,7 @@ namespace ompl_manip
             }
 
             /** The pick-and-place graph of the header comment, on given grasp / placement constraints. */
-            graph::ConstraintGraphPtr pickAndPlaceGraph(const model::DevicePtr &device, const ConstraintSet &grasp,
+            graph::ConstraintGraphPtr pickAndPlaceGraph(const model::DeviceConstPtr &device, const ConstraintSet &grasp,
                                                         const ConstraintSet &graspParam, const ConstraintSet &placement,
                                                         const ConstraintSet &placementParam, bool crossedFoliation)
             {
@@ -74,27 +74,28 @@ namespace ompl_manip
             const std::string dir = modelDirectory();
             ManipulationProblem p;
             p.name = "planar";
-            p.device = std::make_shared<model::Device>();
-            auto &d = *p.device;
+            model::DeviceBuilder b;
             const double radius = 0.05, clearance = 0.01;
             const double line = -0.45;  // the disc's centre stays on y = line when placed
-            d.addUrdfModel("arm", dir + "/planar3.urdf");
+            b.addUrdfModel("arm", dir + "/planar3.urdf");
             // The table seen edge-on: its top face at y = line - radius - gap, under the whole workspace.
             const double top = line - radius - contactGap;
-            d.addUrdfModelFromString("table",
+            b.addUrdfModelFromString("table",
                                      "<robot name='planar_table'><link name='base_link'><collision><origin xyz='0 " +
                                          std::to_string(top - 0.05) +
                                          " 0'/><geometry><box size='2.4 0.1 0.1'/></geometry></collision></link></robot>");
-            d.addUrdfModel("disc", dir + "/disc.urdf", model::RootJoint::planar({-1.3, -1.3}, {1.3, 1.3}));
-            const int hand = d.addFrame("arm/grasp", "arm/hand", model::Transform());
-            const int disc = d.addFrame("disc/centre", "disc/base_link", model::Transform());
-            const int lineFrame = d.addFrame("table/line", "table/base_link",
+            b.addUrdfModel("disc", dir + "/disc.urdf", model::RootJoint::planar({-1.3, -1.3}, {1.3, 1.3}));
+            const int hand = b.addFrame("arm/grasp", "arm/hand", model::Transform());
+            const int disc = b.addFrame("disc/centre", "disc/base_link", model::Transform());
+            const int lineFrame = b.addFrame("table/line", "table/base_link",
                                              model::Transform(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, line, 0)));
+            p.device = b.build();
+            const model::DeviceConstPtr &dev = p.device;
+            const model::Device &d = *dev;
             p.collision = std::make_shared<collision::CollisionScene>(p.device);
             // The disc rests on the table line: the pair is a contact, not a collision.
             p.collision->disableCollision("disc/base_link", "table/base_link");
 
-            auto dev = std::const_pointer_cast<const model::Device>(p.device);
             // Grasp: the disc's centre at (radius + clearance, 0) in the hand frame; its angle free.
             auto inHand = std::make_shared<constraints::RelativePosition>("disc in hand", dev, hand, disc);
             Eigen::VectorXd graspRhs(3);
@@ -133,35 +134,36 @@ namespace ompl_manip
             const std::string dir = modelDirectory();
             ManipulationProblem p;
             p.name = "bottle";
-            p.device = std::make_shared<model::Device>();
-            auto &d = *p.device;
+            model::DeviceBuilder b;
             const double halfLength = 0.1, handleHeight = 0.05;  // handle 5 cm above the bottle's centre
             // The bottle's axis lies this far beyond the gripper frame (centre of the finger pads):
             // the 6 cm bottle then clears the palm face, 4 cm behind the pads' centre, by 5 mm.
             const double graspClearance = 0.005;
-            d.addUrdfModel("table", dir + "/table.urdf",
+            b.addUrdfModel("table", dir + "/table.urdf",
                            model::RootJoint::fixed(model::Transform::fromXyzRpy({0.2, 0.0, tableHeight}, {0, 0, 0})));
-            d.addUrdfModel("ur5", dir + "/ur5.urdf",
+            b.addUrdfModel("ur5", dir + "/ur5.urdf",
                            model::RootJoint::fixed(model::Transform::fromXyzRpy({-0.25, 0.0, tableHeight}, {0, 0, pi})));
-            d.addUrdfModel("bottle", dir + "/bottle.urdf",
+            b.addUrdfModel("bottle", dir + "/bottle.urdf",
                            model::RootJoint::floating({-0.6, -0.8, tableHeight + halfLength}, {0.9, 0.8, tableHeight + 0.8}));
-            const int gripper = d.addFrame("ur5/gripper", "ur5/gripper_link", ur5GripperPlacement());
+            const int gripper = b.addFrame("ur5/gripper", "ur5/gripper_link", ur5GripperPlacement());
             // Axial handle near the axis, 5 cm above the centre. At the grasp the gripper frame coincides
             // with it: X (approach) horizontal, Z (the axis through both finger pads) horizontal, so
             // the fingers close across the bottle, and Y along the bottle's axis — the free rotation.
             Eigen::Matrix3d handleAxes;
             handleAxes << 1, 0, 0, 0, 0, -1, 0, 1, 0;  // columns X, Y, Z in the bottle frame
-            const int handle = d.addFrame("bottle/handle", "bottle/base_link",
+            const int handle = b.addFrame("bottle/handle", "bottle/base_link",
                                           model::Transform(handleAxes, Eigen::Vector3d(-graspClearance, 0, handleHeight)));
-            const int bottle = d.addFrame("bottle/centre", "bottle/base_link", model::Transform());
-            const int top = d.addFrame("table/top", "table/base_link", model::Transform());
+            const int bottle = b.addFrame("bottle/centre", "bottle/base_link", model::Transform());
+            const int top = b.addFrame("table/top", "table/base_link", model::Transform());
+            p.device = b.build();
+            const model::DeviceConstPtr &dev = p.device;
+            const model::Device &d = *dev;
             p.collision = std::make_shared<collision::CollisionScene>(p.device);
             for (const auto &link : d.links())
                 if (link.model == "ur5" && link.name.find("finger") != std::string::npos)
                     p.collision->disableCollision(link.name, "bottle/base_link");
             p.collision->disableCollision("bottle/base_link", "table/base_link");
 
-            auto dev = std::const_pointer_cast<const model::Device>(p.device);
             auto gripperToHandle = std::make_shared<constraints::RelativeTransformation>("gripper-handle", dev, gripper, handle);
             const ConstraintSet grasp = setOf({rows(gripperToHandle, {true, true, true, true, false, true})});
             const ConstraintSet graspParam = setOf({rows(gripperToHandle, {false, false, false, false, true, false})});

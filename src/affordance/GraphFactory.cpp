@@ -79,7 +79,7 @@ namespace ompl_manip
             }
         }  // namespace
 
-        GraphFactory::GraphFactory(model::DevicePtr device) : device_(std::move(device))
+        GraphFactory::GraphFactory(model::DeviceConstPtr device) : device_(std::move(device))
         {
             if (!device_)
                 throw std::invalid_argument("GraphFactory: null device");
@@ -87,66 +87,29 @@ namespace ompl_manip
 
         void GraphFactory::addDocumentation(const std::string &modelName, const Documentation &doc)
         {
-            const auto &models = device_->models();
-            const std::string file = doc.file.empty() ? "<documentation of '" + modelName + "'>" : doc.file;
-            if (std::find(models.begin(), models.end(), modelName) == models.end())
-                throw DocumentationError(file + ": model '" + modelName + "' is not in the device");
             if (documentation_.count(modelName))
+            {
+                const std::string file = doc.file.empty() ? "<documentation of '" + modelName + "'>" : doc.file;
                 throw DocumentationError(file + ": model '" + modelName + "' already has a documentation (" +
                                          documentation_.at(modelName).file + ")");
-            auto linkOf = [&](const std::string &element, const std::string &name, const std::string &link) {
-                const std::string full = modelName + "/" + link;
-                if (device_->findLink(full) < 0)
-                    throw DocumentationError(file + ": <" + element + " name=\"" + name + "\">: link \"" + link +
-                                             "\" is not a link of model '" + modelName + "'");
-                return full;
-            };
-            auto checkFree = [&](const std::string &element, const std::string &name, const std::string &full) {
-                if (device_->findFrame(full) >= 0)
-                    throw DocumentationError(file + ": <" + element + " name=\"" + name + "\">: frame name \"" + full +
-                                             "\" is already used in the device");
-            };
-            // Check everything before adding anything, so that a bad file leaves the device unchanged.
-            std::set<std::string> names;
-            // Grippers and handles: a frame on a known link, a name used once, a positive clearance.
-            auto checkFrameElement = [&](const std::string &element, const std::string &name, const std::string &link,
-                                         double clearance) {
-                linkOf(element, name, link);
-                checkFree(element, name, modelName + "/" + name);
-                if (!names.insert(name).second)
-                    throw DocumentationError(file + ": <" + element + " name=\"" + name + "\">: name used twice");
-                if (!(clearance > 0.0))
-                    throw DocumentationError(file + ": <" + element + " name=\"" + name + "\">: clearance " +
-                                             std::to_string(clearance) + " is not > 0");
-            };
-            for (const auto &g : doc.grippers)
-                checkFrameElement("gripper", g.name, g.link, g.clearance);
-            for (const auto &h : doc.handles)
-                checkFrameElement("handle", h.name, h.link, h.clearance);
-            for (const auto &c : doc.contacts)
-            {
-                linkOf("contact", c.name, c.link);
-                if (!names.insert(c.name).second)
-                    throw DocumentationError(file + ": <contact name=\"" + c.name + "\">: name used twice");
-                checkContactPolygon(c, file + ": <contact name=\"" + c.name + "\">");
             }
-            for (const auto &g : doc.grippers)
+            // Only look-ups: the frames were added while building the device.
+            DocumentationFrames frames = documentationFrames(*device_, modelName, doc);
+            for (std::size_t i = 0; i < doc.grippers.size(); ++i)
             {
-                const std::string name = modelName + "/" + g.name;
-                const int frame = device_->addFrame(name, modelName + "/" + g.link, g.pose);
-                grippers_.push_back({name, modelName, frame, g.clearance});
+                const std::string name = modelName + "/" + doc.grippers[i].name;
+                grippers_.push_back({name, modelName, frames.grippers[i], doc.grippers[i].clearance});
                 gripperNames_.push_back(name);
             }
-            for (const auto &h : doc.handles)
+            for (std::size_t i = 0; i < doc.handles.size(); ++i)
             {
+                const Handle &h = doc.handles[i];
                 const std::string name = modelName + "/" + h.name;
-                const int frame = device_->addFrame(name, modelName + "/" + h.link, h.pose);
-                handles_.push_back({name, modelName, frame, h.clearance, h.type});
+                handles_.push_back({name, modelName, frames.handles[i], h.clearance, h.type});
                 handleNames_.push_back(name);
             }
             auto &polygons = contacts_[modelName];
-            for (const auto &c : doc.contacts)
-                polygons.push_back(addContactPolygon(*device_, modelName, c));
+            polygons.insert(polygons.end(), frames.contacts.begin(), frames.contacts.end());
             documentation_[modelName] = doc;
         }
 

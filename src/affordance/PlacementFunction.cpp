@@ -224,59 +224,87 @@ namespace ompl_manip
             }
         }  // namespace
 
-        ContactPolygon addContactPolygon(model::Device &device, const std::string &modelName,
+        namespace
+        {
+            /* The polygon of a contact surface in its frame (origin at the centroid, X the outward
+               normal, Y towards the first vertex), whose placement in the link goes to `placement`;
+               polygon.frame is the device's frame of that name if it has one (checked to be this
+               contact's), else -1. `who` starts the messages. */
+            ContactPolygon contactInFrame(const model::Device &device, const std::string &modelName,
+                                          const ContactSurface &contact, const std::string &who,
+                                          model::Transform &placement)
+            {
+                const std::string name = modelName + "/" + contact.name;
+                const std::string what = who + "('" + name + "'): ";
+                if (contact.vertices.size() < 3)
+                    throw std::invalid_argument(what + std::to_string(contact.vertices.size()) +
+                                                " vertices, at least 3 are needed");
+                const Eigen::Vector3d X = contact.normal();  // zero for a degenerate polygon
+                const Eigen::Vector3d centre = contact.centroid();
+                if (!X.allFinite() || !centre.allFinite() || !(X.norm() > 0.5))
+                    throw std::invalid_argument(what + "degenerate polygon (no normal)");
+                Eigen::Vector3d Y = contact.vertices.front() - centre;
+                Y -= Y.dot(X) * X;
+                if (!(Y.norm() > 1e-12))
+                    throw std::invalid_argument(what + "the first vertex is at the centroid");
+                Y.normalize();
+                placement.R.col(0) = X;
+                placement.R.col(1) = Y;
+                placement.R.col(2) = X.cross(Y);
+                placement.p = centre;
+
+                ContactPolygon polygon;
+                polygon.name = name;
+                polygon.clearance = contact.clearance;
+                const std::string link = modelName + "/" + contact.link;
+                polygon.frame = device.findFrame(name);
+                if (polygon.frame >= 0)
+                {
+                    // The frame of this contact, added while building. Anything else of that name
+                    // (a link "model/contact", another frame) is a name clash.
+                    const model::Frame &frame = device.frames()[polygon.frame];
+                    if (frame.link != device.findLink(link) || !frame.placement.isApprox(placement, 1e-9))
+                        throw std::invalid_argument(what + "the device already has a frame '" + name +
+                                                    "' that is not this contact's (on link '" +
+                                                    device.links()[frame.link].name + "')");
+                    placement = frame.placement;
+                }
+                else if (device.findLink(link) < 0)
+                    throw std::invalid_argument(what + "unknown link '" + link + "'");
+                polygon.vertices.reserve(contact.vertices.size());
+                for (const auto &v : contact.vertices)
+                {
+                    const Eigen::Vector3d local = placement.R.transpose() * (v - placement.p);
+                    if (std::abs(local.x()) > 1e-5)  // looser than checkContactPolygon's 1e-6 m
+                        throw std::invalid_argument(what + "the polygon is not planar: a vertex is off its plane by " +
+                                                    std::to_string(local.x()) + " m");
+                    polygon.vertices.emplace_back(local.y(), local.z());
+                }
+                return polygon;
+            }
+        }  // namespace
+
+        ContactPolygon addContactPolygon(model::DeviceBuilder &builder, const std::string &modelName,
                                          const ContactSurface &contact)
         {
-            const std::string name = modelName + "/" + contact.name;
-            if (contact.vertices.size() < 3)
-                throw std::invalid_argument("addContactPolygon('" + name + "'): " +
-                                            std::to_string(contact.vertices.size()) +
-                                            " vertices, at least 3 are needed");
-            const Eigen::Vector3d X = contact.normal();  // zero for a degenerate polygon
-            const Eigen::Vector3d centre = contact.centroid();
-            if (!X.allFinite() || !centre.allFinite() || !(X.norm() > 0.5))
-                throw std::invalid_argument("addContactPolygon('" + name + "'): degenerate polygon (no normal)");
-            Eigen::Vector3d Y = contact.vertices.front() - centre;
-            Y -= Y.dot(X) * X;
-            if (!(Y.norm() > 1e-12))
-                throw std::invalid_argument("addContactPolygon('" + name + "'): the first vertex is at the centroid");
-            Y.normalize();
             model::Transform placement;
-            placement.R.col(0) = X;
-            placement.R.col(1) = Y;
-            placement.R.col(2) = X.cross(Y);
-            placement.p = centre;
-
-            ContactPolygon polygon;
-            polygon.name = name;
-            polygon.clearance = contact.clearance;
-            const std::string link = modelName + "/" + contact.link;
-            polygon.frame = device.findFrame(name);
-            if (polygon.frame >= 0)
-            {
-                // Reuse the frame of an earlier call for the same contact. Anything else of that
-                // name (a link "model/contact", another frame) is a name clash.
-                const model::Frame &frame = device.frames()[polygon.frame];
-                if (frame.link != device.findLink(link) || !frame.placement.isApprox(placement, 1e-9))
-                    throw std::invalid_argument("addContactPolygon('" + name + "'): the device already has a frame '" +
-                                                name + "' that is not this contact's (on link '" +
-                                                device.links()[frame.link].name + "')");
-                placement = frame.placement;
-            }
-            else if (device.findLink(link) < 0)
-                throw std::invalid_argument("addContactPolygon('" + name + "'): unknown link '" + link + "'");
-            polygon.vertices.reserve(contact.vertices.size());
-            for (const auto &v : contact.vertices)
-            {
-                const Eigen::Vector3d local = placement.R.transpose() * (v - placement.p);
-                if (std::abs(local.x()) > 1e-5)  // looser than checkContactPolygon's 1e-6 m
-                    throw std::invalid_argument("addContactPolygon('" + name +
-                                                "'): the polygon is not planar: a vertex is off its plane by " +
-                                                std::to_string(local.x()) + " m");
-                polygon.vertices.emplace_back(local.y(), local.z());
-            }
+            ContactPolygon polygon =
+                contactInFrame(builder.device(), modelName, contact, "addContactPolygon", placement);
             if (polygon.frame < 0)  // only once the polygon is known to be good
-                polygon.frame = device.addFrame(name, link, placement);
+                polygon.frame = builder.addFrame(polygon.name, modelName + "/" + contact.link, placement);
+            return polygon;
+        }
+
+        ContactPolygon contactPolygon(const model::Device &device, const std::string &modelName,
+                                      const ContactSurface &contact)
+        {
+            model::Transform placement;
+            ContactPolygon polygon = contactInFrame(device, modelName, contact, "contactPolygon", placement);
+            if (polygon.frame < 0)
+                throw std::invalid_argument("contactPolygon('" + polygon.name + "'): the device has no frame '" +
+                                            polygon.name +
+                                            "' (add the contact frames while building the device: "
+                                            "addContactPolygon or addDocumentationFrames)");
             return polygon;
         }
 

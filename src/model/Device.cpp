@@ -131,16 +131,49 @@ namespace ompl_manip
         {
             const int link = findLink(linkName);
             if (link < 0)
-                throw std::invalid_argument("Device::addFrame: frame '" + name + "' is attached to unknown link '" +
-                                            linkName + "'");
+                throw std::invalid_argument("DeviceBuilder::addFrame: frame '" + name +
+                                            "' is attached to unknown link '" + linkName + "'");
             if (frameByName_.count(name))
-                throw std::invalid_argument("Device::addFrame: a frame named '" + name + "' already exists");
+                throw std::invalid_argument("DeviceBuilder::addFrame: a frame named '" + name + "' already exists");
             if (!placement.R.allFinite() || !placement.p.allFinite() ||
                 (placement.R * placement.R.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-6)
-                throw std::invalid_argument("Device::addFrame: frame '" + name + "' has an invalid placement");
+                throw std::invalid_argument("DeviceBuilder::addFrame: frame '" + name + "' has an invalid placement");
             frames_.push_back(Frame{name, link, placement, placement.isApprox(Transform(), 0.0)});
             frameByName_[name] = static_cast<int>(frames_.size()) - 1;
             return static_cast<int>(frames_.size()) - 1;
+        }
+
+        DeviceBuilder::DeviceBuilder() : device_(new Device())
+        {
+        }
+
+        Device &DeviceBuilder::current() const
+        {
+            if (!device_)
+                throw std::logic_error("DeviceBuilder: no device to build (build() was called, or the builder was "
+                                       "moved from): a built device cannot change");
+            return *device_;
+        }
+
+        int DeviceBuilder::addFrame(const std::string &name, const std::string &linkName, const Transform &placement)
+        {
+            return current().addFrame(name, linkName, placement);
+        }
+
+        void DeviceBuilder::setDistanceWeights(const Eigen::VectorXd &weights)
+        {
+            current().space_.setDistanceWeights(weights);
+        }
+
+        const Device &DeviceBuilder::device() const
+        {
+            return current();
+        }
+
+        DeviceConstPtr DeviceBuilder::build()
+        {
+            current();  // throws if already built
+            return std::move(device_);
         }
 
         namespace
@@ -224,10 +257,13 @@ namespace ompl_manip
 
         void Device::forwardKinematics(const Eigen::Ref<const Eigen::VectorXd> &q, DeviceData &data) const
         {
-            if (data.linkPoses.size() != links_.size() || data.framePoses.size() != frames_.size() ||
-                q.size() != space_.nq())
-                throw std::logic_error("Device::forwardKinematics: DeviceData or configuration does not match the "
-                                       "device (create DeviceData after the last addFrame/addUrdfModel)");
+            // A device never changes once built: data made for it always fits.
+            assert(data.linkPoses.size() == links_.size() && data.jointFrames.size() == joints_.size() &&
+                   data.framePoses.size() == frames_.size() && "DeviceData of another device");
+            if (q.size() != space_.nq())
+                throw std::invalid_argument("Device::forwardKinematics: configuration of size " +
+                                            std::to_string(q.size()) + ", the device has nq = " +
+                                            std::to_string(space_.nq()));
             data.linkPoses[0] = Transform();
             Eigen::Matrix3d M;
             for (std::size_t j = 0; j < joints_.size(); ++j)

@@ -381,24 +381,25 @@ namespace ompl_manip
 {
     namespace model
     {
-        void Device::addUrdfModelFromString(const std::string &name, const std::string &urdfXml,
-                                            const RootJoint &root, const std::string &baseDirectory,
-                                            const std::string &sourceName)
+        void DeviceBuilder::addUrdfModelFromString(const std::string &name, const std::string &urdfXml,
+                                                   const RootJoint &root, const std::string &baseDirectory,
+                                                   const std::string &sourceName)
         {
             // All or nothing: a model that fails half-way leaves the device as it was.
-            Device backup = *this;
+            Device &device = current();
+            Device backup = device;
             try
             {
-                UrdfLoader(*this, name, sourceName, baseDirectory).load(urdfXml, root);
+                UrdfLoader(device, name, sourceName, baseDirectory).load(urdfXml, root);
             }
             catch (...)
             {
-                *this = std::move(backup);
+                device = std::move(backup);
                 throw;
             }
         }
 
-        void Device::addUrdfModel(const std::string &name, const std::string &urdfFile, const RootJoint &root)
+        void DeviceBuilder::addUrdfModel(const std::string &name, const std::string &urdfFile, const RootJoint &root)
         {
             std::ifstream in(urdfFile, std::ios::binary);
             if (!in)

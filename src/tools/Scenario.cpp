@@ -910,7 +910,7 @@ namespace ompl_manip
                 throw error("goal", "the scenario has no goal configuration");
 
             // Models, in order.
-            device_ = std::make_shared<model::Device>();
+            model::DeviceBuilder builder;
             for (std::size_t i = 0; i < s.models.size(); ++i)
             {
                 const ModelSpec &m = s.models[i];
@@ -933,7 +933,7 @@ namespace ompl_manip
                 }
                 try
                 {
-                    device_->addUrdfModel(m.name, m.urdf, root);
+                    builder.addUrdfModel(m.name, m.urdf, root);
                 }
                 catch (const std::exception &e)
                 {
@@ -941,8 +941,7 @@ namespace ompl_manip
                 }
             }
 
-            // Documentation (adds the gripper, handle and contact frames), rules.
-            factory_ = std::make_shared<affordance::GraphFactory>(device_);
+            // Documentation: its gripper, handle and contact frames are part of the device.
             std::vector<affordance::Documentation> docs(s.models.size());
             for (std::size_t i = 0; i < s.models.size(); ++i)
             {
@@ -952,17 +951,36 @@ namespace ompl_manip
                 const std::string key = "models[" + std::to_string(i) + "].documentation";
                 const std::string prefix = m.name + "/";
                 std::set<std::string> links;
-                for (const auto &link : device_->links())
+                for (const auto &link : builder.device().links())
                     if (link.model == m.name && link.name.compare(0, prefix.size(), prefix) == 0)
                         links.insert(link.name.substr(prefix.size()));
                 try
                 {
                     docs[i] = affordance::parseDocumentationFile(m.documentation, links);
-                    factory_->addDocumentation(m.name, docs[i]);
+                    affordance::addDocumentationFrames(builder, m.name, docs[i]);
                 }
                 catch (const std::exception &e)
                 {
                     throw error(key, "invalid documentation", m.documentation, e.what());
+                }
+            }
+            device_ = builder.build();
+
+            // The factory (it only looks the documentation's frames up), rules.
+            factory_ = std::make_shared<affordance::GraphFactory>(device_);
+            for (std::size_t i = 0; i < s.models.size(); ++i)
+            {
+                const ModelSpec &m = s.models[i];
+                if (m.documentation.empty())
+                    continue;
+                try
+                {
+                    factory_->addDocumentation(m.name, docs[i]);
+                }
+                catch (const std::exception &e)
+                {
+                    throw error("models[" + std::to_string(i) + "].documentation", "invalid documentation",
+                                m.documentation, e.what());
                 }
             }
             factory_->setRules(s.rules);

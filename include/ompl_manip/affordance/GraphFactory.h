@@ -1,6 +1,7 @@
 /* ompl_manip — automatic constraint-graph generation (thesis Sec. 4.2, Alg. 4.1–4.4).
  *
- * Input: a device holding the models, and the documentation of each model. A model with at
+ * Input: a built device holding the models and the frames of their documentation (added while
+ * building it, by addDocumentationFrames), and the documentation of each model. A model with at
  * least one handle is an object. An object whose root joint is floating or planar is placed on
  * contact surfaces when no gripper holds it (its contact polygons against those of every other
  * model); an object with a fixed root (a drawer, a door) is always "placed": its joints stay
@@ -32,6 +33,7 @@
 #ifndef OMPL_MANIP_AFFORDANCE_GRAPH_FACTORY_
 #define OMPL_MANIP_AFFORDANCE_GRAPH_FACTORY_
 
+#include "ompl_manip/affordance/DocumentationFrames.h"
 #include "ompl_manip/affordance/ManipulationConstraints.h"
 #include "ompl_manip/graph/ConstraintGraph.h"
 
@@ -81,11 +83,14 @@ namespace ompl_manip
         class GraphFactory
         {
         public:
-            explicit GraphFactory(model::DevicePtr device);
+            /** \brief A factory on a built device; it never changes the device. */
+            explicit GraphFactory(model::DeviceConstPtr device);
 
-            /** \brief Register the documentation of a model already in the device: adds the frames of its
-                grippers ("model/gripper"), handles and contacts. Throws DocumentationError naming the
-                file, element and value if a link is unknown or a name is used twice. */
+            /** \brief Register the documentation of a model in the device: looks up the frames of its
+                grippers ("model/gripper"), handles and contacts, which addDocumentationFrames added
+                while building the device. Throws DocumentationError naming the file, element and value
+                if a link is unknown, a name is used twice, a frame is missing (naming the frame) or is
+                not the documented one, or the model already has a documentation. */
             void addDocumentation(const std::string &model, const Documentation &documentation);
             void addRule(const Rule &rule);
             void setRules(std::vector<Rule> rules);
@@ -123,7 +128,7 @@ namespace ompl_manip
             bool placeable(const std::string &object) const;
             /** \brief Documentation of a model (throws std::invalid_argument if none was added). */
             const Documentation &documentation(const std::string &model) const;
-            const model::DevicePtr &device() const
+            const model::DeviceConstPtr &device() const
             {
                 return device_;
             }
@@ -142,7 +147,7 @@ namespace ompl_manip
                 double clearance;
                 HandleType type;
             };
-            model::DevicePtr device_;
+            model::DeviceConstPtr device_;
             std::map<std::string, Documentation> documentation_;
             std::vector<GripperEntry> grippers_;
             std::vector<HandleEntry> handles_;

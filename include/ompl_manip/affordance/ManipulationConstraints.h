@@ -69,9 +69,17 @@ namespace ompl_manip
         };
 
         /** \brief The frame and 2-D polygon of a documented contact surface; adds the frame
-            `model/contact` to the device (or reuses it if it exists). */
-        ContactPolygon addContactPolygon(model::Device &device, const std::string &modelName,
+            `model/contact` to the device being built (or reuses it if it is already there, with this
+            contact's link and placement). The polygon's frame index is the built device's. Throws
+            std::invalid_argument naming the contact on a bad polygon, an unknown link or a name clash
+            (and then adds nothing). */
+        ContactPolygon addContactPolygon(model::DeviceBuilder &builder, const std::string &modelName,
                                          const ContactSurface &contact);
+        /** \brief The same polygon on a built device, whose frame `model/contact` was added while
+            building (addContactPolygon, addDocumentationFrames); throws std::invalid_argument naming
+            the frame if the device has no such frame, or one that is not this contact's. */
+        ContactPolygon contactPolygon(const model::Device &device, const std::string &modelName,
+                                      const ContactSurface &contact);
 
         /** \brief The closest pair of a placement function at a configuration (Eq. 4.7). */
         struct ClosestContact

@@ -1,9 +1,12 @@
 /* ompl_manip — Device: robots, objects and the environment as one kinematic tree.
  *
- * A Device is built once (addUrdfModel, addFrame) and then only read. The
- * results of a computation (joint placements, frame poses, Jacobians, centre
- * of mass) go into a DeviceData, one per thread or per solver: the "model and
- * data" split of DESIGN.md. Every const method of Device is thread safe.
+ * A Device is built once by a DeviceBuilder (addUrdfModel, addFrame) and then only read:
+ * DeviceBuilder::build() hands it out as a DeviceConstPtr, and nothing can change it after
+ * that (Device has no public mutator). Every frame a computation needs — gripper, handle and
+ * contact frames of the documentation included — is added while building. The results of a
+ * computation (joint placements, frame poses, Jacobians, centre of mass) go into a
+ * DeviceData, one per thread or per solver: the "model and data" split of DESIGN.md. Every
+ * const method of Device is thread safe.
  *
  * Kinematic conventions (consistent with ConfigurationSpace::integrate):
  *  - every link has a world pose oMl; a joint's frame before motion is
@@ -20,11 +23,10 @@
 #include "ompl_manip/model/ConfigurationSpace.h"
 #include "ompl_manip/model/LieGroup.h"
 
-#include <ompl/util/ClassForward.h>
-
 #include <Eigen/Core>
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,7 +34,8 @@ namespace ompl_manip
 {
     namespace model
     {
-        OMPL_CLASS_FORWARD(Device);
+        class Device;
+        /** \brief A device is only ever shared read-only (DeviceBuilder::build makes the one pointer). */
         using DeviceConstPtr = std::shared_ptr<const Device>;
 
         enum class JointType
@@ -118,35 +121,13 @@ namespace ompl_manip
 
         class DeviceData;
 
+        /** \brief The kinematic tree of every model, read-only: made by DeviceBuilder::build(). */
         class Device
         {
         public:
-            /** \brief An empty device: only the fixed "world" link. */
-            Device();
-
-            /** \brief Add the robot, object or environment of a URDF file. Link, joint and frame
-                names become "name/link". Throws std::runtime_error naming the file and element
-                on any bad input (missing file, malformed XML, mimic joint, unknown mesh, ...). */
-            void addUrdfModel(const std::string &name, const std::string &urdfFile,
-                              const RootJoint &root = RootJoint());
-            /** \brief Same, from a URDF string; meshes are resolved relative to baseDirectory. */
-            void addUrdfModelFromString(const std::string &name, const std::string &urdfXml,
-                                        const RootJoint &root = RootJoint(),
-                                        const std::string &baseDirectory = ".",
-                                        const std::string &sourceName = "<string>");
-
-            /** \brief Add a frame attached to a link (gripper and handle frames). Throws
-                std::invalid_argument if the link is unknown or the name is taken. */
-            int addFrame(const std::string &name, const std::string &linkName, const Transform &placement);
-
             const ConfigurationSpace &configurationSpace() const
             {
                 return space_;
-            }
-            /** \brief Distance weights of the configuration space (see ConfigurationSpace). */
-            void setDistanceWeights(const Eigen::VectorXd &weights)
-            {
-                space_.setDistanceWeights(weights);
             }
             int nq() const
             {
@@ -195,7 +176,8 @@ namespace ompl_manip
                 return totalMass_;
             }
 
-            /** \brief Forward kinematics: the world pose of every link and frame. */
+            /** \brief Forward kinematics: the world pose of every link and frame. Throws
+                std::invalid_argument if q does not have nq coordinates. */
             void forwardKinematics(const Eigen::Ref<const Eigen::VectorXd> &q, DeviceData &data) const;
             /** \brief 6 × nv Jacobian of a frame; needs forwardKinematics(q) on the same data first. */
             void frameJacobian(const DeviceData &data, int frame, Eigen::Ref<Eigen::MatrixXd> J) const;
@@ -210,7 +192,11 @@ namespace ompl_manip
             Eigen::VectorXd configuration(const std::map<std::string, double> &jointValues) const;
 
         private:
+            friend class DeviceBuilder;
             friend class UrdfLoader;
+            /** An empty device: only the fixed "world" link. */
+            Device();
+            int addFrame(const std::string &name, const std::string &linkName, const Transform &placement);
             int addLink(Link link);
             /** lower/upper: bounds of the translational part of the joint's component (see ConfigurationSpace). */
             int addJoint(Joint joint, const Eigen::VectorXd &lower, const Eigen::VectorXd &upper);
@@ -226,7 +212,50 @@ namespace ompl_manip
             double totalMass_{0.0};
         };
 
-        /** \brief Workspace of Device computations (allocated once for a device). */
+        /** \brief Builds a Device: URDF models, then frames (gripper, handle and contact frames
+            included), then build(), which freezes it. Indices returned while building (addFrame)
+            are the built device's. A builder builds one device: after build() (or once moved from)
+            every call throws std::logic_error. Movable, not copyable. */
+        class DeviceBuilder
+        {
+        public:
+            /** \brief An empty device: only the fixed "world" link. */
+            DeviceBuilder();
+
+            /** \brief Add the robot, object or environment of a URDF file. Link, joint and frame
+                names become "name/link". Throws std::runtime_error naming the file and element
+                on any bad input (missing file, malformed XML, mimic joint, unknown mesh, ...); the
+                device is then left as it was. */
+            void addUrdfModel(const std::string &name, const std::string &urdfFile,
+                              const RootJoint &root = RootJoint());
+            /** \brief Same, from a URDF string; meshes are resolved relative to baseDirectory. */
+            void addUrdfModelFromString(const std::string &name, const std::string &urdfXml,
+                                        const RootJoint &root = RootJoint(),
+                                        const std::string &baseDirectory = ".",
+                                        const std::string &sourceName = "<string>");
+
+            /** \brief Add a frame attached to a link (gripper, handle and contact frames); returns its
+                index. Throws std::invalid_argument if the link is unknown, the name is taken or the
+                placement is not a rigid transform. */
+            int addFrame(const std::string &name, const std::string &linkName, const Transform &placement);
+
+            /** \brief Distance weights of the configuration space (see ConfigurationSpace). */
+            void setDistanceWeights(const Eigen::VectorXd &weights);
+
+            /** \brief The device built so far, read-only, for look-ups while building (build() hands
+                out this same object). A DeviceData made from it fits only until the next add call. */
+            const Device &device() const;
+
+            /** \brief The device, frozen: nothing can change it any more (the builder is spent). */
+            DeviceConstPtr build();
+
+        private:
+            Device &current() const;
+            std::unique_ptr<Device> device_;
+        };
+
+        /** \brief Workspace of Device computations, sized for one device (allocated once; use it only
+            with that device: the device cannot change, so it never needs resizing). */
         class DeviceData
         {
         public:

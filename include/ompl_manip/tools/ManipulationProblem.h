@@ -22,7 +22,7 @@ namespace ompl_manip
         struct ManipulationProblem
         {
             std::string name;
-            model::DevicePtr device;
+            model::DeviceConstPtr device;
             collision::CollisionScenePtr collision;
             graph::ConstraintGraphPtr graph;
             Eigen::VectorXd start;

@@ -160,7 +160,7 @@ namespace ompl_manip
             {
                 return scenario_;
             }
-            const model::DevicePtr &device() const
+            const model::DeviceConstPtr &device() const
             {
                 return device_;
             }
@@ -193,7 +193,7 @@ namespace ompl_manip
             void checkConfiguration(const Eigen::VectorXd &q, const ConfigurationSpec &spec, bool isGoal);
 
             Scenario scenario_;
-            model::DevicePtr device_;
+            model::DeviceConstPtr device_;
             collision::CollisionScenePtr collision_;
             std::shared_ptr<affordance::GraphFactory> factory_;
             Eigen::VectorXd start_;

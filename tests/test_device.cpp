@@ -21,6 +21,8 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 using namespace ompl_manip::model;
@@ -1045,4 +1047,98 @@ TEST(DeviceBadInput, DuplicateModelName)
     EXPECT_EQ(DeviceShape(d), before);
     EXPECT_THAT(errorMessage([&] { b.addUrdfModelFromString("a/b", kGoodSmall); }), HasSubstr("'a/b'"));
     EXPECT_EQ(DeviceShape(d), before);
+}
+
+/* ======================================================================== (d) built once, then frozen */
+
+namespace
+{
+    // Whether a T (a non-const lvalue) can be changed through the named call: false for Device, whose
+    // mutators are private (SFINAE respects access), true for DeviceBuilder.
+    template <typename T, typename = void>
+    struct CanAddFrame : std::false_type
+    {
+    };
+    template <typename T>
+    struct CanAddFrame<T, std::void_t<decltype(std::declval<T &>().addFrame(std::string(), std::string(),
+                                                                             Transform()))>> : std::true_type
+    {
+    };
+    template <typename T, typename = void>
+    struct CanAddUrdf : std::false_type
+    {
+    };
+    template <typename T>
+    struct CanAddUrdf<T, std::void_t<decltype(std::declval<T &>().addUrdfModel(std::string(), std::string())),
+                                     decltype(std::declval<T &>().addUrdfModelFromString(std::string(),
+                                                                                         std::string()))>>
+      : std::true_type
+    {
+    };
+    template <typename T, typename = void>
+    struct CanSetWeights : std::false_type
+    {
+    };
+    template <typename T>
+    struct CanSetWeights<T, std::void_t<decltype(std::declval<T &>().setDistanceWeights(Vec()))>> : std::true_type
+    {
+    };
+
+    static_assert(std::is_same<decltype(std::declval<DeviceBuilder &>().build()), std::shared_ptr<const Device>>::value,
+                  "build() hands the device out read-only");
+    static_assert(std::is_same<DeviceConstPtr, std::shared_ptr<const Device>>::value, "");
+    static_assert(!CanAddFrame<Device>::value && !CanAddUrdf<Device>::value && !CanSetWeights<Device>::value,
+                  "a Device has no public mutator, even through a non-const reference");
+    static_assert(CanAddFrame<DeviceBuilder>::value && CanAddUrdf<DeviceBuilder>::value &&
+                      CanSetWeights<DeviceBuilder>::value,
+                  "the builder has them");
+    static_assert(!std::is_default_constructible<Device>::value, "devices come from a DeviceBuilder");
+    static_assert(!std::is_copy_constructible<DeviceBuilder>::value && std::is_move_constructible<DeviceBuilder>::value,
+                  "two builders never share a device");
+}  // namespace
+
+TEST(DeviceBuilder, BuildFreezesTheDevice)
+{
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", kGoodSmall, RootJoint::floating(-Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones()));
+    const int tool = b.addFrame("m/tool", "m/b", xyzRpy(0.1, 0, 0, 0, 0, 0));
+    const Device *building = &b.device();
+    const DeviceConstPtr device = b.build();
+    ASSERT_TRUE(device);
+    EXPECT_EQ(device.get(), building) << "build() hands out the device built, no copy";
+    EXPECT_EQ(device->frameIndex("m/tool"), tool) << "indices returned while building are the device's";
+    EXPECT_EQ(device->models(), std::vector<std::string>{"m"});
+    // The builder is spent: nothing can reach the device any more.
+    const std::size_t frames = device->frames().size();
+    EXPECT_THROW(b.addFrame("late", "m/b", Transform()), std::logic_error);
+    EXPECT_THROW(b.addUrdfModelFromString("n", kGoodSmall), std::logic_error);
+    EXPECT_THROW(b.setDistanceWeights(Vec::Ones(device->nv())), std::logic_error);
+    EXPECT_THROW(b.device(), std::logic_error);
+    EXPECT_THROW(b.build(), std::logic_error);
+    EXPECT_THAT(errorMessage([&] { b.addFrame("late", "m/b", Transform()); }), HasSubstr("build()"));
+    EXPECT_EQ(device->frames().size(), frames);
+    EXPECT_EQ(device->findFrame("late"), -1);
+    // A moved-from builder is spent too; the one moved to carries on.
+    DeviceBuilder c;
+    c.addUrdfModelFromString("m", kGoodSmall);
+    DeviceBuilder d = std::move(c);
+    EXPECT_THROW(c.addFrame("x", "m/a", Transform()), std::logic_error);
+    EXPECT_NO_THROW(d.addFrame("x", "m/a", Transform()));
+    EXPECT_EQ(d.build()->findFrame("x") >= 0, true);
+}
+
+TEST(DeviceBuilder, DistanceWeightsAreSetWhileBuilding)
+{
+    DeviceBuilder b;
+    b.addUrdfModelFromString("m", kGoodSmall, RootJoint::planar(-Eigen::Vector2d::Ones(), Eigen::Vector2d::Ones()));
+    const Device &building = b.device();
+    const Vec w = Vec::LinSpaced(building.nv(), 1.0, 2.0);
+    b.setDistanceWeights(w);
+    const DeviceConstPtr device = b.build();
+    EXPECT_EQ(device->configurationSpace().distanceWeights(), w);
+    const Vec a = device->configurationSpace().neutral();
+    Vec q = a;
+    q[0] += 0.5;  // the planar root's x: its weight is w[0] = 1
+    q[building.joints()[building.jointIndex("m/ja")].iq] += 0.5;  // weight 2
+    EXPECT_NEAR(device->configurationSpace().distance(a, q), std::sqrt(0.25 + 2.0 * 0.25), 1e-12);
 }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <set>
+#include <type_traits>
 #include <utility>
 
 using namespace ompl_manip;
@@ -450,4 +451,113 @@ TEST(GraphFactory, InconsistentDocumentationIsRejected)
     }
     EXPECT_THROW(factory.addDocumentation("ur5", ur5), affordance::DocumentationError);  // twice
     EXPECT_THROW(factory.addDocumentation("crate", affordance::Documentation()), affordance::DocumentationError);
+}
+
+// ==================================================================== the device is built once
+
+TEST(GraphFactory, DocumentationFramesExistRightAfterBuild)
+{
+    const World w({handle("handle", affordance::HandleType::Axial, 0.01)});
+    // Straight from the builder, before any factory: every gripper, handle and contact frame.
+    model::DeviceBuilder builder = worldModels();
+    for (const auto &d : w.documentation)
+        affordance::addDocumentationFrames(builder, d.first, d.second);
+    const model::DeviceConstPtr device = builder.build();
+    static_assert(std::is_same<decltype(builder.build()), model::DeviceConstPtr>::value, "");
+    const auto &frames = device->frames();
+    const auto frameOf = [&](const std::string &name) -> const model::Frame & {
+        const int f = device->findFrame(name);
+        EXPECT_GE(f, 0) << name;
+        return frames.at(static_cast<std::size_t>(std::max(f, 0)));
+    };
+    const model::Frame &gripper = frameOf("ur5/gripper");
+    EXPECT_EQ(gripper.link, device->linkIndex("ur5/gripper_link"));
+    EXPECT_TRUE(gripper.placement.isApprox(w.documentation[0].second.grippers[0].pose));
+    const model::Frame &boxHandle = frameOf("box/handle");
+    EXPECT_EQ(boxHandle.link, device->linkIndex("box/base_link"));
+    EXPECT_TRUE(boxHandle.placement.p.isApprox(Eigen::Vector3d(0, 0, 0.01)));
+    const model::Frame &bottom = frameOf("box/bottom");
+    EXPECT_EQ(bottom.link, device->linkIndex("box/base_link"));
+    EXPECT_TRUE(bottom.placement.p.isApprox(Eigen::Vector3d(0, 0, -0.03)));
+    EXPECT_TRUE(bottom.placement.R.col(0).isApprox(Eigen::Vector3d(0, 0, -1)));  // outward normal: down
+    EXPECT_EQ(frameOf("table/top").link, device->linkIndex("table/base_link"));
+    // The same frames, at the same indices, in the World's device.
+    for (const char *name : {"ur5/gripper", "box/handle", "box/bottom", "table/top"})
+        EXPECT_EQ(w.device->findFrame(name), device->findFrame(name)) << name;
+    EXPECT_EQ(w.device->frames().size(), frames.size());
+    // The frames the factory uses are these.
+    const auto gc = w.factory->graspConstraints("ur5/gripper", "box/handle");
+    EXPECT_TRUE(gc.grasp && gc.pregrasp && gc.parametrization);
+    const auto pc = w.factory->placementConstraints("box", 0.002);
+    ASSERT_TRUE(pc.function);
+    ASSERT_EQ(pc.function->objectPolygons().size(), 1u);
+    EXPECT_EQ(pc.function->objectPolygons()[0].frame, device->findFrame("box/bottom"));
+    EXPECT_EQ(pc.function->supportPolygons()[0].frame, device->findFrame("table/top"));
+}
+
+TEST(GraphFactory, FactoryNeverChangesTheDevice)
+{
+    model::DeviceBuilder builder = worldModels();
+    const World reference({handle("handle", affordance::HandleType::Axial)});
+    for (const auto &d : reference.documentation)
+        affordance::addDocumentationFrames(builder, d.first, d.second);
+    const model::DeviceConstPtr device = builder.build();
+    const model::Device *address = device.get();
+    std::vector<std::string> before;
+    for (const auto &f : device->frames())
+        before.push_back(f.name);
+    const int nq = device->nq();
+
+    affordance::GraphFactory factory(device);
+    for (const auto &d : reference.documentation)
+        factory.addDocumentation(d.first, d.second);
+    for (Guidance g : {Guidance::None, Guidance::States, Guidance::Waypoints})
+    {
+        affordance::GraphFactoryOptions o;
+        o.guidance = g;
+        EXPECT_GT(factory.build(o)->stateCount(), 1u);
+    }
+    factory.graspConstraints("ur5/gripper", "box/handle", true);
+    factory.placementConstraints("box", 0.002);
+
+    EXPECT_EQ(factory.device().get(), address);
+    EXPECT_EQ(factory.device(), device);
+    std::vector<std::string> after;
+    for (const auto &f : device->frames())
+        after.push_back(f.name);
+    EXPECT_EQ(after, before);
+    EXPECT_EQ(device->nq(), nq);
+    // And the factory holds the device read-only.
+    static_assert(std::is_same<std::decay_t<decltype(factory.device())>, model::DeviceConstPtr>::value, "");
+}
+
+TEST(GraphFactory, MissingFrameIsNamed)
+{
+    // The device built without the documentation's frames: the factory says which frame is missing.
+    const World reference({handle("handle", affordance::HandleType::Axial)});
+    const model::DeviceConstPtr bare = worldModels().build();
+    affordance::GraphFactory factory(bare);
+    std::string msg = errorMessage([&] { factory.addDocumentation("ur5", reference.documentation[0].second); });
+    EXPECT_THAT(msg, HasSubstr("ur5.srdf"));
+    EXPECT_THAT(msg, HasSubstr("<gripper name=\"gripper\">"));
+    EXPECT_THAT(msg, HasSubstr("\"ur5/gripper\""));
+    EXPECT_THAT(msg, HasSubstr("addDocumentationFrames"));
+    msg = errorMessage([&] { factory.addDocumentation("box", reference.documentation[1].second); });
+    EXPECT_THAT(msg, HasSubstr("\"box/handle\""));
+    affordance::Documentation contactOnly;
+    contactOnly.file = "table.srdf";
+    contactOnly.contacts = reference.documentation[2].second.contacts;
+    msg = errorMessage([&] { factory.addDocumentation("table", contactOnly); });
+    EXPECT_THAT(msg, HasSubstr("table.srdf"));
+    EXPECT_THAT(msg, HasSubstr("'table/top'"));
+    EXPECT_TRUE(factory.grippers().empty());
+    EXPECT_TRUE(factory.handles().empty());
+
+    // A frame of that name that is not the documented one (another placement) is refused too.
+    model::DeviceBuilder builder = worldModels();
+    builder.addFrame("ur5/gripper", "ur5/gripper_link", model::Transform());
+    affordance::GraphFactory other(builder.build());
+    msg = errorMessage([&] { other.addDocumentation("ur5", reference.documentation[0].second); });
+    EXPECT_THAT(msg, HasSubstr("\"ur5/gripper\""));
+    EXPECT_THAT(msg, HasSubstr("not the documented one"));
 }

@@ -76,3 +76,15 @@ ompl_manip_add_test(test_cli test_cli.cpp)
 # test_cli runs the built ompl-manip program on tests/data/tiny_ball.yaml.
 add_dependencies(test_cli ompl-manip)
 target_compile_definitions(test_cli PRIVATE OMPL_MANIP_CLI="$<TARGET_FILE:ompl-manip>")
+
+# The independent path checker (tests/support/PathChecker.h): its own FK, FCL objects and
+# constraint residuals from the scenario, URDF and documentation files. It must never link
+# ompl_manip; test suites link it next to the library to check what the planner returns.
+add_library(ompl_manip_path_checker STATIC support/PathChecker.cpp)
+target_include_directories(ompl_manip_path_checker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support
+  PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(ompl_manip_path_checker PUBLIC Eigen3::Eigen
+  PRIVATE fcl ${urdfdom_LIBRARIES} assimp::assimp tinyxml2::tinyxml2 yaml-cpp)
+# Plans the scenario files with MRRT on every guidance and checks the paths with the checker.
+ompl_manip_add_test(test_path_checker test_path_checker.cpp)
+target_link_libraries(test_path_checker PRIVATE ompl_manip_path_checker)

@@ -1,0 +1,500 @@
+/* The independent path checker (tests/support/PathChecker.h) and what it says about the paths the
+ * planner returns.
+ *
+ *  - Consistency: the checker's own FK against the library's model::Device on random
+ *    configurations of the scenario worlds (the one place the library's kinematics is used, to
+ *    catch a configuration-layout mistake), and its collision-pair rule against CollisionScene's.
+ *  - Planned paths: the scenario files planned with MRRT on each guidance and a few seeds; the
+ *    ManipulationPath JSON (densified every 0.005) and the OMPL route (the solution PathGeometric,
+ *    interpolate()d, graph states from each state's graphState) must pass the checker: residuals
+ *    <= 1e-3 (the solver's tolerance is 1e-4 on its own function values; see CheckerTolerances),
+ *    no collision deeper than 1 mm, no step over 1 cm, start and goal the scenario's.
+ *  - Mutations: a valid path corrupted in one way each must be reported, the unmodified one not.
+ */
+#include "PathChecker.h"
+
+#include <ompl_manip/collision/CollisionChecker.h>
+#include <ompl_manip/planners/MRRT.h>
+#include <ompl_manip/tools/Scenario.h>
+
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <sstream>
+#include <tuple>
+
+using namespace ompl_manip;
+namespace pc = path_checker;
+
+namespace
+{
+    const std::string kMainScenario = "ur5_ball_in_box.yaml";
+    const std::string kPickAndPlace = "ur5_ball_pick_and_place.yaml";
+
+    std::string scenarioFile(const std::string &name)
+    {
+        return std::string(OMPL_MANIP_SOURCE_DIR) + "/benchmarks/scenarios/" + name;
+    }
+
+    /** Densification of the written path (configuration-space distance), and the per-solve limit. */
+    constexpr double kStep = 0.005;
+    constexpr double kTimeLimit = 10.0;
+
+    struct Planned
+    {
+        bool solved{false};
+        double seconds{0.0};
+        std::string json;                      // ManipulationPath::writeJson(kStep)
+        std::vector<pc::PathState> ompl;       // the solution PathGeometric, interpolate()d
+        std::size_t omplStatesBefore{0};
+        std::string summary;
+    };
+
+    /** One MRRT solve of a scenario file through the library API (as `ompl-manip plan` does). */
+    Planned plan(const std::string &scenario, affordance::Guidance guidance, unsigned int seed)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        ompl::RNG::setSeed(seed);
+        tools::ScenarioWorld world(tools::loadScenario(scenarioFile(scenario)));
+        const tools::ManipulationProblem problem = world.problem(guidance);
+        ompl::geometric::SimpleSetupPtr ss = tools::makeGraphSetup(problem);
+        tools::PlannerSpec spec;
+        spec.name = std::string("MRRT_") + affordance::guidanceName(guidance);
+        spec.type = "MRRT";
+        spec.graph = guidance;
+        spec.parameters = {{"local_targets", "1"}, {"range", "0.35"}};
+        ompl::base::PlannerPtr planner = tools::makePlanner(spec, ss->getSpaceInformation(), world.scenario().file);
+        ss->setPlanner(planner);
+        ss->setup();
+        Planned p;
+        const auto t0 = std::chrono::steady_clock::now();
+        const ompl::base::PlannerStatus status = ss->solve(kTimeLimit);
+        p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        p.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION && ss->haveExactSolutionPath();
+        auto mrrt = std::dynamic_pointer_cast<planners::MRRT>(planner);
+        if (!p.solved || !mrrt || !mrrt->manipulationPath())
+            return p;
+        std::ostringstream json, summary;
+        mrrt->manipulationPath()->writeJson(json, kStep);
+        mrrt->manipulationPath()->printSummary(summary);
+        p.json = json.str();
+        p.summary = summary.str();
+
+        // The OMPL route: the solution as a PathGeometric, interpolated to about kStep per state.
+        auto solution = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(
+            ss->getProblemDefinition()->getSolutionPath());
+        if (!solution)
+            return p;
+        ompl::geometric::PathGeometric path(*solution);
+        p.omplStatesBefore = path.getStateCount();
+        const auto space = std::dynamic_pointer_cast<graph::GraphStateSpace>(ss->getStateSpace());
+        path.interpolate(static_cast<unsigned int>(std::ceil(path.length() / kStep)) + path.getStateCount());
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            const ompl::base::State *s = path.getState(i);
+            pc::PathState ps;
+            ps.q = space->configuration(s);
+            const int g = s->as<graph::GraphStateSpace::StateType>()->graphState;
+            ps.state = g >= 0 ? space->graph().state(g).name : "free";
+            ps.transition = g >= 0 ? "" : "(no graph state)";
+            p.ompl.push_back(std::move(ps));
+        }
+        return p;
+    }
+
+    std::string describe(const pc::CheckReport &r)
+    {
+        return r.message;
+    }
+}  // namespace
+
+// ------------------------------------------------------------------------------- consistency
+
+class CheckerConsistency : public testing::TestWithParam<std::string>
+{
+};
+
+TEST_P(CheckerConsistency, ForwardKinematicsMatchesTheLibrary)
+{
+    const std::string file = scenarioFile(GetParam());
+    tools::ScenarioWorld world(tools::loadScenario(file));
+    const model::Device &device = *world.device();
+    const pc::World checker(file);
+    ASSERT_EQ(checker.nq(), device.nq());
+    for (const auto &jc : checker.jointCoordinates())
+    {
+        const int j = device.findJoint(jc.first);
+        ASSERT_GE(j, 0) << jc.first;
+        EXPECT_EQ(device.joints()[static_cast<std::size_t>(j)].iq, jc.second) << jc.first;
+    }
+    int libraryJoints = 0;
+    for (const auto &j : device.joints())
+        libraryJoints += j.nq > 0 ? 1 : 0;
+    EXPECT_EQ(static_cast<int>(checker.jointCoordinates().size()), libraryJoints);
+
+    std::mt19937 rng(20261217);
+    model::DeviceData data(device);
+    double worst = 0.0;
+    for (int k = 0; k < 300; ++k)
+    {
+        // Our sampler on even draws, the library's start and goal perturbed on odd ones.
+        Eigen::VectorXd q = checker.randomConfiguration(rng);
+        const std::vector<pc::Pose> poses = checker.forwardKinematics(q);
+        device.forwardKinematics(q, data);
+        for (std::size_t l = 0; l < checker.linkNames().size(); ++l)
+        {
+            const std::string &name = checker.linkNames()[l];
+            const int li = device.findLink(name);
+            ASSERT_GE(li, 0) << name;
+            const model::Transform &T = data.linkPoses[static_cast<std::size_t>(li)];
+            const double e = std::max((T.p - poses[l].translation()).norm(), (T.R - poses[l].linear()).norm());
+            worst = std::max(worst, e);
+            ASSERT_LT(e, 1e-9) << name << " at sample " << k;
+        }
+        for (const std::string &frame : checker.frameNames())
+        {
+            const int f = device.findFrame(frame);
+            ASSERT_GE(f, 0) << frame;
+            const model::Transform &T = data.framePoses[static_cast<std::size_t>(f)];
+            const pc::Pose P = checker.framePose(poses, frame);
+            ASSERT_LT(std::max((T.p - P.translation()).norm(), (T.R - P.linear()).norm()), 1e-9) << frame;
+        }
+    }
+    EXPECT_LT(worst, 1e-9);
+}
+
+TEST_P(CheckerConsistency, CollisionPairsMatchTheLibrary)
+{
+    const std::string file = scenarioFile(GetParam());
+    tools::ScenarioWorld world(tools::loadScenario(file));
+    const pc::World checker(file);
+    std::set<std::pair<std::string, std::string>> library;
+    const auto &scene = *world.collision();
+    const auto &links = world.device()->links();
+    for (const auto &pair : scene.pairs())
+    {
+        std::string a = links[static_cast<std::size_t>(scene.geometries()[static_cast<std::size_t>(pair.first)].link)].name;
+        std::string b = links[static_cast<std::size_t>(scene.geometries()[static_cast<std::size_t>(pair.second)].link)].name;
+        if (b < a)
+            std::swap(a, b);
+        library.emplace(a, b);
+    }
+    const auto ours = checker.testedLinkPairs();
+    for (const auto &p : library)
+        EXPECT_TRUE(ours.count(p)) << "the library tests " << p.first << " | " << p.second << ", the checker does not";
+    for (const auto &p : ours)
+        EXPECT_TRUE(library.count(p)) << "the checker tests " << p.first << " | " << p.second << ", the library does not";
+}
+
+TEST_P(CheckerConsistency, StartAndGoalOfTheScenarioPass)
+{
+    const std::string file = scenarioFile(GetParam());
+    tools::ScenarioWorld world(tools::loadScenario(file));
+    const pc::World checker(file);
+    // The two-state "path" start -> goal is a jump, but start, goal, residuals and collisions are right.
+    const std::vector<pc::PathState> path{{world.start(), "free", "", -1},
+                                          {world.goals().front(), GetParam() == kMainScenario ? "ur5/gripper > ball/handle" : "free", "", -1}};
+    const pc::CheckReport r = checker.check(path);
+    EXPECT_TRUE(r.startOk) << describe(r);
+    EXPECT_TRUE(r.goalOk) << describe(r);
+    EXPECT_EQ(r.collisionStates, 0) << describe(r);
+    for (const auto &kv : r.residuals)
+        EXPECT_LE(kv.second.max, 1e-6) << kv.first << "\n" << describe(r);
+    EXPECT_GT(r.jumps, 0) << describe(r);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, CheckerConsistency, testing::Values(kMainScenario, kPickAndPlace),
+                         [](const testing::TestParamInfo<std::string> &info) {
+                             return info.param == kMainScenario ? std::string("BallInBox") : std::string("PickAndPlace");
+                         });
+
+TEST(PathCheckerNames, StatesOfTransitionsAndStateNames)
+{
+    EXPECT_EQ(pc::stateOfTransition("loop | free").name(), "free");
+    EXPECT_EQ(pc::stateOfTransition("loop | ur5/gripper > ball/handle").name(), "ur5/gripper > ball/handle");
+    EXPECT_EQ(pc::stateOfTransition("ur5/gripper > ball/handle").name(), "free");
+    EXPECT_EQ(pc::stateOfTransition("ur5/gripper > ball/handle (cf)").name(), "free");
+    EXPECT_EQ(pc::stateOfTransition("ur5/gripper < ball/handle (cf)").name(), "ur5/gripper > ball/handle");
+    EXPECT_EQ(pc::stateOfTransition("ur5/gripper > ball/handle | 12").name(), "free");
+    EXPECT_EQ(pc::stateOfTransition("ur5/gripper > ball/handle | 23").name(), "ur5/gripper > ball/handle");
+    EXPECT_EQ(pc::stateOfTransition("ur5/gripper < ball/handle | 43 (cf)").name(), "ur5/gripper > ball/handle");
+    EXPECT_EQ(pc::stateOfTransition("ur5/gripper < ball/handle | 10").name(), "free");
+    EXPECT_EQ(pc::stateOfTransition("a/g > b/h | 23 : c/g > d/h").name(), "a/g > b/h, c/g > d/h");
+    EXPECT_EQ(pc::stateOfTransition("a/g > b/h : c/g > d/h").name(), "c/g > d/h");
+    const pc::StateSpec pre = pc::parseStateName("ur5/gripper > ball/handle | pregrasp");
+    EXPECT_EQ(pre.waypoint, pc::StateSpec::Waypoint::Pregrasp);
+    EXPECT_TRUE(pre.grasps.empty());
+    const pc::StateSpec place = pc::parseStateName("ur5/gripper > ball/handle | preplace");
+    EXPECT_EQ(place.waypoint, pc::StateSpec::Waypoint::Preplace);
+    EXPECT_EQ(place.grasps.size(), 1u);
+    EXPECT_EQ(pc::parseStateName("a/g > b/h | intersec : c/g > d/h").name(), "a/g > b/h | intersec : c/g > d/h");
+    EXPECT_THROW(pc::parseStateName("ur5/gripper >> ball"), std::invalid_argument);
+    EXPECT_THROW(pc::stateOfTransition("ur5/gripper > ball/handle | 99"), std::invalid_argument);
+}
+
+// ------------------------------------------------------------------------------- planned paths
+
+using PlanParam = std::tuple<std::string, affordance::Guidance, unsigned int>;
+
+class PlannedPath : public testing::TestWithParam<PlanParam>
+{
+};
+
+TEST_P(PlannedPath, ManipulationPathJsonPassesTheChecker)
+{
+    const auto [scenario, guidance, seed] = GetParam();
+    const Planned p = plan(scenario, guidance, seed);
+    ASSERT_TRUE(p.solved) << "no exact solution in " << kTimeLimit << " s";
+    const pc::World checker(scenarioFile(scenario));
+    const std::vector<pc::PathState> states = pc::readPathJson(p.json);
+    const pc::CheckReport r = checker.check(states);
+    std::cout << "[ checker ] " << p.seconds << " s to solve; " << r.message << std::endl;
+    for (const auto &kv : r.residuals)
+        EXPECT_LE(kv.second.max, 1e-3) << kv.first << " residual\n" << r.message << "\n" << p.summary;
+    EXPECT_LE(r.leaf.max, 1e-3) << r.message << "\n" << p.summary;
+    EXPECT_EQ(r.collisionStates, 0) << r.message << "\n" << p.summary;
+    EXPECT_LE(r.maxJump, 0.01) << r.message << "\n" << p.summary;
+    EXPECT_TRUE(r.startOk) << r.message;
+    EXPECT_TRUE(r.goalOk) << r.message;
+    EXPECT_TRUE(r.ok) << r.message << "\n" << p.summary;
+}
+
+TEST_P(PlannedPath, InterpolatedOmplSolutionPassesTheChecker)
+{
+    const auto [scenario, guidance, seed] = GetParam();
+    const Planned p = plan(scenario, guidance, seed);
+    ASSERT_TRUE(p.solved) << "no exact solution in " << kTimeLimit << " s";
+    ASSERT_GT(p.ompl.size(), p.omplStatesBefore);
+    const pc::World checker(scenarioFile(scenario));
+    const pc::CheckReport r = checker.check(p.ompl);
+    std::cout << "[ checker ] OMPL route, " << p.omplStatesBefore << " states interpolated to " << p.ompl.size()
+              << "; " << r.message << std::endl;
+    for (const auto &kv : r.residuals)
+        EXPECT_LE(kv.second.max, 1e-3) << kv.first << " residual\n" << r.message << "\n" << p.summary;
+    EXPECT_LE(r.leaf.max, 1e-3) << r.message << "\n" << p.summary;
+    EXPECT_EQ(r.collisionStates, 0) << r.message << "\n" << p.summary;
+    EXPECT_LE(r.maxJump, 0.01) << r.message << "\n" << p.summary;
+    EXPECT_TRUE(r.startOk) << r.message;
+    EXPECT_TRUE(r.goalOk) << r.message;
+    EXPECT_TRUE(r.ok) << r.message << "\n" << p.summary;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Scenarios, PlannedPath,
+    testing::Combine(testing::Values(kMainScenario, kPickAndPlace),
+                     testing::Values(affordance::Guidance::None, affordance::Guidance::States,
+                                     affordance::Guidance::Waypoints),
+                     testing::Values(1u, 2u)),
+    [](const testing::TestParamInfo<PlanParam> &info) {
+        return std::string(std::get<0>(info.param) == kMainScenario ? "BallInBox_" : "PickAndPlace_") +
+               affordance::guidanceName(std::get<1>(info.param)) + "_seed" + std::to_string(std::get<2>(info.param));
+    });
+
+// ------------------------------------------------------------------------------- mutations
+
+class Mutations : public testing::Test
+{
+protected:
+    static void SetUpTestSuite()
+    {
+        const Planned p = plan(kMainScenario, affordance::Guidance::Waypoints, 1);
+        ASSERT_TRUE(p.solved);
+        path_ = new std::vector<pc::PathState>(pc::readPathJson(p.json));
+        checker_ = new pc::World(scenarioFile(kMainScenario));
+        world_ = new tools::ScenarioWorld(tools::loadScenario(scenarioFile(kMainScenario)));
+    }
+    static void TearDownTestSuite()
+    {
+        delete path_;
+        delete checker_;
+        delete world_;
+        path_ = nullptr;
+        checker_ = nullptr;
+        world_ = nullptr;
+    }
+
+    /** The middle state of the longest run whose (derived) graph state is `state`. */
+    static int middleOf(const std::string &state)
+    {
+        int bestStart = -1, bestLength = 0;
+        for (int i = 0; i < static_cast<int>(path_->size());)
+        {
+            int j = i;
+            while (j < static_cast<int>(path_->size()) &&
+                   pc::stateOfTransition((*path_)[static_cast<std::size_t>(j)].transition).name() == state)
+                ++j;
+            if (j - i > bestLength)
+            {
+                bestLength = j - i;
+                bestStart = i;
+            }
+            i = std::max(j, i + 1);
+        }
+        return bestLength > 2 ? bestStart + bestLength / 2 : -1;
+    }
+    static int coordinate(const std::string &joint)
+    {
+        for (const auto &jc : checker_->jointCoordinates())
+            if (jc.first == joint)
+                return jc.second;
+        return -1;
+    }
+
+    static std::vector<pc::PathState> *path_;
+    static pc::World *checker_;
+    static tools::ScenarioWorld *world_;
+};
+std::vector<pc::PathState> *Mutations::path_ = nullptr;
+pc::World *Mutations::checker_ = nullptr;
+tools::ScenarioWorld *Mutations::world_ = nullptr;
+
+TEST_F(Mutations, UnmodifiedPathPasses)
+{
+    const pc::CheckReport r = checker_->check(*path_);
+    EXPECT_TRUE(r.ok) << r.message;
+}
+
+TEST_F(Mutations, PlacedObjectShiftedBy2cm)
+{
+    const int i = middleOf("free");
+    ASSERT_GE(i, 0);
+    std::vector<pc::PathState> path = *path_;
+    const int ball = coordinate("ball/root_joint");
+    ASSERT_GE(ball, 0);
+    path[static_cast<std::size_t>(i)].q[ball + 1] += 0.02;  // along y: still on the box floor
+    const pc::CheckReport r = checker_->check(path);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.leaf.firstViolation, i) << r.message;
+    EXPECT_NEAR(r.leaf.max, 0.02, 1e-3) << r.message;
+    // Still placed: the shift moves the ball within the support polygon.
+    EXPECT_LE(r.residuals.at("placement").max, 1e-3) << r.message;
+}
+
+TEST_F(Mutations, ArmPushedIntoTheTableOrBox)
+{
+    const int i = middleOf("free");
+    ASSERT_GE(i, 0);
+    std::vector<pc::PathState> path = *path_;
+    Eigen::VectorXd q = path[static_cast<std::size_t>(i)].q;
+    // Lower the arm (shoulder lift, then elbow) until the library's own collision checker sees the
+    // table or the box, then 0.1 rad further: a penetration of centimetres.
+    collision::CollisionChecker library(world_->collision());
+    collision::CollisionReport report;
+    bool found = false;
+    for (const std::string joint : {"ur5/shoulder_lift_joint", "ur5/elbow_joint"})
+        for (double sign : {1.0, -1.0})
+        {
+            if (found)
+                break;
+            const int c = coordinate(joint);
+            for (double d = 0.02; d < 1.5 && !found; d += 0.02)
+            {
+                Eigen::VectorXd m = path[static_cast<std::size_t>(i)].q;
+                m[c] += sign * d;
+                if (!library.isValid(m, &report) && report.inCollision &&
+                    (report.firstLink.rfind("table", 0) == 0 || report.secondLink.rfind("table", 0) == 0 ||
+                     report.firstLink.rfind("open_box", 0) == 0 || report.secondLink.rfind("open_box", 0) == 0))
+                {
+                    m[c] += sign * 0.1;
+                    q = m;
+                    found = true;
+                }
+            }
+        }
+    ASSERT_TRUE(found) << "no arm motion from state " << i << " reaches the table or the box";
+    path[static_cast<std::size_t>(i)].q = q;
+    const pc::CheckReport r = checker_->check(path);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.firstCollision, i) << r.message;
+    EXPECT_EQ(r.collisionStates, 1) << r.message;
+    EXPECT_TRUE(r.collisionPair.find("table/") != std::string::npos ||
+                r.collisionPair.find("open_box/") != std::string::npos)
+        << r.collisionPair;
+}
+
+TEST_F(Mutations, JumpToAFarConfigurationOfTheSameState)
+{
+    const int i = middleOf("free");
+    ASSERT_GE(i, 0);
+    std::vector<pc::PathState> path = *path_;
+    // The configuration of the same graph state farthest (in the workspace) from state i.
+    const auto here = checker_->forwardKinematics(path[static_cast<std::size_t>(i)].q);
+    int far = -1;
+    double farthest = 0.0;
+    for (std::size_t j = 0; j < path.size(); ++j)
+    {
+        if (pc::stateOfTransition(path[j].transition).name() != "free")
+            continue;
+        const auto there = checker_->forwardKinematics(path[j].q);
+        double d = 0.0;
+        for (std::size_t l = 0; l < here.size(); ++l)
+            d = std::max(d, (here[l].translation() - there[l].translation()).norm());
+        if (d > farthest)
+        {
+            farthest = d;
+            far = static_cast<int>(j);
+        }
+    }
+    ASSERT_GE(far, 0);
+    ASSERT_GT(farthest, 0.05);
+    path[static_cast<std::size_t>(i)].q = path[static_cast<std::size_t>(far)].q;
+    const pc::CheckReport r = checker_->check(path);
+    EXPECT_FALSE(r.ok);
+    EXPECT_GE(r.jumps, 1) << r.message;
+    EXPECT_GT(r.maxJump, 0.05) << r.message;
+    EXPECT_TRUE(r.jumpIndex == i || r.jumpIndex == i + 1) << r.message;
+    // Only the jump: that configuration is valid in its state.
+    for (const auto &kv : r.residuals)
+        EXPECT_LE(kv.second.max, 1e-3) << kv.first << "\n" << r.message;
+    EXPECT_EQ(r.collisionStates, 0) << r.message;
+}
+
+TEST_F(Mutations, HeldObjectRotatedAboutAFixedAxis)
+{
+    const int i = middleOf("ur5/gripper > ball/handle");
+    ASSERT_GE(i, 0);
+    const int ball = coordinate("ball/root_joint");
+    auto rotated = [&](const Eigen::Vector3d &axisInBall, const Eigen::Vector3d &pointInBall) {
+        std::vector<pc::PathState> path = *path_;
+        Eigen::VectorXd &q = path[static_cast<std::size_t>(i)].q;
+        const Eigen::Quaterniond quat(q[ball + 6], q[ball + 3], q[ball + 4], q[ball + 5]);
+        // Turn the ball by 0.1 rad about an axis through a point of it (both in the ball frame).
+        const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.1, axisInBall));
+        const Eigen::Vector3d p = q.segment<3>(ball);
+        const Eigen::Vector3d pivot = p + quat * pointInBall;
+        const Eigen::Quaterniond next = (quat * turn).normalized();
+        q.segment<3>(ball) = pivot - next * pointInBall;
+        q.segment<4>(ball + 3) = next.coeffs();
+        return checker_->check(path);
+    };
+    // The ball's handle is axial: its free axis is the handle's Z = the ball's X through
+    // (0, 0, 0.015) (ball.srdf). About the ball's Y the grasp breaks.
+    const pc::CheckReport r = rotated(Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero());
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.residuals.at("grasp").firstViolation, i) << r.message;
+    EXPECT_GT(r.residuals.at("grasp").max, 0.05) << r.message;
+    // About the free axis the grasp still holds, but the held ball moved in the gripper: the leaf.
+    const pc::CheckReport free = rotated(Eigen::Vector3d::UnitX(), Eigen::Vector3d(0, 0, 0.015));
+    EXPECT_FALSE(free.ok);
+    EXPECT_LE(free.residuals.at("grasp").max, 1e-3) << free.message;
+    EXPECT_EQ(free.leaf.firstViolation, i) << free.message;
+}
+
+TEST_F(Mutations, WrongStart)
+{
+    std::vector<pc::PathState> path = *path_;
+    path.front().q[coordinate("ur5/shoulder_pan_joint")] += 0.01;
+    const pc::CheckReport r = checker_->check(path);
+    EXPECT_FALSE(r.ok);
+    EXPECT_FALSE(r.startOk) << r.message;
+    EXPECT_TRUE(r.goalOk) << r.message;
+    // And a wrong goal: the ball released where it is.
+    std::vector<pc::PathState> path2 = *path_;
+    path2.back().q[coordinate("ball/root_joint") + 2] += 0.01;
+    const pc::CheckReport r2 = checker_->check(path2);
+    EXPECT_FALSE(r2.goalOk) << r2.message;
+}

@@ -30,6 +30,18 @@
 using namespace ompl_manip;
 namespace pc = path_checker;
 
+namespace ompl_manip
+{
+    namespace affordance
+    {
+        // Readable test parameters.
+        void PrintTo(Guidance g, std::ostream *out)
+        {
+            *out << guidanceName(g);
+        }
+    }  // namespace affordance
+}  // namespace ompl_manip
+
 namespace
 {
     const std::string kMainScenario = "ur5_ball_in_box.yaml";
@@ -51,6 +63,8 @@ namespace
         std::string json;                      // ManipulationPath::writeJson(kStep)
         std::vector<pc::PathState> ompl;       // the solution PathGeometric, interpolate()d
         std::size_t omplStatesBefore{0};
+        std::vector<Eigen::VectorXd> omplBefore;  // the solution's states before interpolate()
+        std::shared_ptr<const model::Device> device;
         std::string summary;
     };
 
@@ -92,6 +106,9 @@ namespace
         ompl::geometric::PathGeometric path(*solution);
         p.omplStatesBefore = path.getStateCount();
         const auto space = std::dynamic_pointer_cast<graph::GraphStateSpace>(ss->getStateSpace());
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            p.omplBefore.push_back(space->configuration(path.getState(i)));
+        p.device = world.device();
         path.interpolate(static_cast<unsigned int>(std::ceil(path.length() / kStep)) + path.getStateCount());
         for (std::size_t i = 0; i < path.getStateCount(); ++i)
         {
@@ -109,6 +126,31 @@ namespace
     std::string describe(const pc::CheckReport &r)
     {
         return r.message;
+    }
+
+    /** Where a jump of the OMPL route is, in the library's own terms: its configuration-space distance,
+        and whether its ends are states of the solution before interpolate() (IPs). */
+    std::string jumpDiagnosis(const Planned &p, const pc::CheckReport &r)
+    {
+        if (r.jumpIndex <= 0 || !p.device)
+            return "";
+        const auto &cs = p.device->configurationSpace();
+        const Eigen::VectorXd &a = p.ompl[static_cast<std::size_t>(r.jumpIndex - 1)].q,
+                              &b = p.ompl[static_cast<std::size_t>(r.jumpIndex)].q;
+        auto ip = [&](const Eigen::VectorXd &q) {
+            for (std::size_t k = 0; k < p.omplBefore.size(); ++k)
+                if (cs.distance(q, p.omplBefore[k]) < 1e-9)
+                    return "solution state " + std::to_string(k);
+            return std::string("an interpolated state");
+        };
+        int copies = 0;
+        for (int j = r.jumpIndex - 2; j >= 0 && cs.distance(p.ompl[static_cast<std::size_t>(j)].q, a) < 1e-9; --j)
+            ++copies;
+        std::ostringstream out;
+        out << "largest step: states " << r.jumpIndex - 1 << " (" << ip(a) << ") -> " << r.jumpIndex << " (" << ip(b)
+            << "), library configuration-space distance " << cs.distance(a, b) << " (interpolated to ~" << kStep
+            << "); the " << copies << " states before state " << r.jumpIndex - 1 << " are copies of it";
+        return out.str();
     }
 }  // namespace
 
@@ -272,7 +314,7 @@ TEST_P(PlannedPath, InterpolatedOmplSolutionPassesTheChecker)
     const pc::World checker(scenarioFile(scenario));
     const pc::CheckReport r = checker.check(p.ompl);
     std::cout << "[ checker ] OMPL route, " << p.omplStatesBefore << " states interpolated to " << p.ompl.size()
-              << "; " << r.message << std::endl;
+              << "; " << r.message << "\n" << jumpDiagnosis(p, r) << std::endl;
     for (const auto &kv : r.residuals)
         EXPECT_LE(kv.second.max, 1e-3) << kv.first << " residual\n" << r.message << "\n" << p.summary;
     EXPECT_LE(r.leaf.max, 1e-3) << r.message << "\n" << p.summary;
@@ -355,6 +397,7 @@ tools::ScenarioWorld *Mutations::world_ = nullptr;
 TEST_F(Mutations, UnmodifiedPathPasses)
 {
     const pc::CheckReport r = checker_->check(*path_);
+    std::cout << "[ checker ] " << r.message << std::endl;
     EXPECT_TRUE(r.ok) << r.message;
 }
 

@@ -1550,7 +1550,7 @@ namespace path_checker
         // Leaf invariance: per object, who holds it ("" = nobody) and the reference relative pose.
         struct Hold
         {
-            std::string gripper;
+            std::string gripper, handle;  // who holds it, by which handle ("" = nobody)
             int support{-1};
             Pose reference{Pose::Identity()};
             bool started{false};
@@ -1599,13 +1599,14 @@ namespace path_checker
             const std::vector<Pose> poses = w.fk(s.q);
 
             // Constraints of the state.
-            std::map<std::string, std::string> heldBy;  // object -> gripper
+            std::map<std::string, std::string> heldBy, heldHandle;  // object -> gripper, handle
             for (const auto &gh : spec.grasps)
             {
                 const double e = graspResidual(poses, gh.first, gh.second, false);
                 note(r.residuals["grasp"], e < 0 ? std::numeric_limits<double>::infinity() : e, index, tol.residual,
                      "grasp " + gh.first + " > " + gh.second);
                 heldBy[modelOf(gh.second)] = gh.first;
+                heldHandle[modelOf(gh.second)] = gh.second;
             }
             if (spec.waypoint == StateSpec::Waypoint::Pregrasp)
             {
@@ -1614,7 +1615,6 @@ namespace path_checker
                      "pregrasp " + spec.gripper + " > " + spec.handle);
             }
             const std::string waypointObject = spec.waypoint == StateSpec::Waypoint::None ? "" : modelOf(spec.handle);
-            std::map<std::string, int> supportOf;
             for (const auto &o : objects)
             {
                 if (!placeable(o))
@@ -1624,9 +1624,7 @@ namespace path_checker
                 const bool placedToo = spec.waypoint == StateSpec::Waypoint::Intersec && o == waypointObject;
                 if (held && !pre && !placedToo)
                     continue;
-                int support = -1;
-                const double e = w.placementResidual(poses, o, pre, &support);
-                supportOf[o] = support;
+                const double e = w.placementResidual(poses, o, pre, nullptr);
                 note(r.residuals[pre ? "preplacement" : "placement"], e < 0 ? std::numeric_limits<double>::infinity() : e,
                      index, tol.residual, std::string(pre ? "preplacement " : "placement ") + o);
             }
@@ -1643,21 +1641,41 @@ namespace path_checker
                 // At the intersection of a grasp and a placement both are true: keep the current status.
                 const bool both = spec.waypoint == StateSpec::Waypoint::Intersec && o == waypointObject;
                 const bool keep = h.started && (h.gripper == gripper || (both && h.gripper.empty()));
+                double switchError = 0.0;
                 if (!keep)
                 {
-                    // (Re)start: the reference is the configuration before (or this one at the start).
+                    // The status changes (grasp, release): this must happen at a configuration where the
+                    // old and the new status both hold, the one before (labelled with the old motion,
+                    // as ManipulationPath writes it) or this one (labelled with the new state, as a
+                    // state's priority labels it). That one is the new reference.
+                    const std::string handle = gripper.empty() ? "" : heldHandle.at(o);
+                    auto satisfies = [&](const std::vector<Pose> &p, const std::string &g, const std::string &hd) {
+                        const double e = g.empty() ? (placeable(o) ? w.placementResidual(p, o, false, nullptr) : 0.0)
+                                                   : graspResidual(p, g, hd, false);
+                        return e < 0.0 ? std::numeric_limits<double>::infinity() : e;
+                    };
+                    const std::vector<Pose> *reference = &poses;
+                    if (h.started && !previous.empty())
+                    {
+                        const double newBefore = satisfies(previous, gripper, handle);
+                        const double oldHere = satisfies(poses, h.gripper, h.handle);
+                        if (newBefore <= tol.residual)
+                            reference = &previous;
+                        else if (oldHere > tol.residual)
+                            switchError = std::min(newBefore, oldHere);
+                    }
                     h.gripper = gripper;
+                    h.handle = handle;
                     h.support = -1;
                     if (gripper.empty())
-                    {
-                        auto sup = supportOf.find(o);
-                        h.support = sup != supportOf.end() ? sup->second : -1;
-                    }
-                    h.reference = relative(previous.empty() ? poses : previous, o, h);
+                        w.placementResidual(*reference, o, false, &h.support);
+                    h.reference = relative(*reference, o, h);
                     h.started = true;
                 }
-                note(r.leaf, poseDistance(h.reference, relative(poses, o, h)), index, tol.leaf,
-                     o + (h.gripper.empty() ? " (not held)" : " (held by " + h.gripper + ")"));
+                const std::string what = o + (h.gripper.empty() ? " (not held)" : " (held by " + h.gripper + ")");
+                note(r.leaf, poseDistance(h.reference, relative(poses, o, h)), index, tol.leaf, what);
+                if (switchError > 0.0)
+                    note(r.leaf, switchError, index, tol.leaf, what + ", status changed away from any intersection");
             }
 
             // Collisions.

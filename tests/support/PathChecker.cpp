@@ -518,7 +518,41 @@ namespace path_checker
             Pose origin;                      // in the link frame
             Eigen::Vector3d center, half;     // local bounding box of the geometry (its own frame)
             double radius{0.0};               // bounding sphere about origin * center
+            enum class Kind
+            {
+                Box,
+                Cylinder,
+                Sphere,
+                Mesh
+            } kind{Kind::Box};
+            Eigen::Vector3d size{Eigen::Vector3d::Zero()};  // box sides; cylinder (radius, length); sphere radius
         };
+
+        /** The primitive eroded by e (every point at least e inside it), null if nothing is left. */
+        std::shared_ptr<fcl::CollisionGeometryd> eroded(const Shape &s, double e)
+        {
+            std::shared_ptr<fcl::CollisionGeometryd> g;
+            switch (s.kind)
+            {
+                case Shape::Kind::Box:
+                    if ((s.size.array() > 2.0 * e).all())
+                        g = std::make_shared<fcl::Boxd>(s.size.x() - 2 * e, s.size.y() - 2 * e, s.size.z() - 2 * e);
+                    break;
+                case Shape::Kind::Cylinder:
+                    if (s.size.x() > e && s.size.y() > 2.0 * e)
+                        g = std::make_shared<fcl::Cylinderd>(s.size.x() - e, s.size.y() - 2 * e);
+                    break;
+                case Shape::Kind::Sphere:
+                    if (s.size.x() > e)
+                        g = std::make_shared<fcl::Sphered>(s.size.x() - e);
+                    break;
+                case Shape::Kind::Mesh:
+                    break;
+            }
+            if (g)
+                g->computeLocalAABB();
+            return g;
+        }
 
         struct LinkInfo
         {
@@ -747,21 +781,28 @@ namespace path_checker
                     {
                         const auto &b = static_cast<const urdf::Box &>(*c->geometry);
                         s.geometry = std::make_shared<fcl::Boxd>(b.dim.x, b.dim.y, b.dim.z);
+                        s.kind = Shape::Kind::Box;
+                        s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
                         break;
                     }
                     case urdf::Geometry::CYLINDER:
                     {
                         const auto &cy = static_cast<const urdf::Cylinder &>(*c->geometry);
                         s.geometry = std::make_shared<fcl::Cylinderd>(cy.radius, cy.length);
+                        s.kind = Shape::Kind::Cylinder;
+                        s.size = Eigen::Vector3d(cy.radius, cy.length, 0.0);
                         break;
                     }
                     case urdf::Geometry::SPHERE:
-                        s.geometry = std::make_shared<fcl::Sphered>(static_cast<const urdf::Sphere &>(*c->geometry).radius);
+                        s.size.x() = static_cast<const urdf::Sphere &>(*c->geometry).radius;
+                        s.geometry = std::make_shared<fcl::Sphered>(s.size.x());
+                        s.kind = Shape::Kind::Sphere;
                         break;
                     case urdf::Geometry::MESH:
                     {
                         const auto &m = static_cast<const urdf::Mesh &>(*c->geometry);
                         s.geometry = loadMesh(resolveMeshPath(m.filename, dir), Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z));
+                        s.kind = Shape::Kind::Mesh;
                         break;
                     }
                 }
@@ -1205,11 +1246,49 @@ namespace path_checker
             return std::isfinite(best) ? best : -1.0;
         }
 
+        /** Penetration depth of two shapes. Primitives: FCL's contact depth. A mesh and a primitive: FCL
+            gives no depth there, so it is the largest erosion of the primitive that still meets the mesh
+            (bisection to 1e-5 m): how deep the mesh reaches into the primitive. Two meshes: any contact
+            counts, as an infinite depth. */
+        static double pairDepth(const Shape &a, const fcl::Transform3d &ta, const Shape &b, const fcl::Transform3d &tb)
+        {
+            const bool meshA = a.kind == Shape::Kind::Mesh, meshB = b.kind == Shape::Kind::Mesh;
+            if (!meshA && !meshB)
+            {
+                fcl::CollisionRequestd request(64, true);
+                fcl::CollisionResultd result;
+                if (fcl::collide(a.geometry.get(), ta, b.geometry.get(), tb, request, result) == 0)
+                    return 0.0;
+                double depth = 0.0;
+                for (std::size_t k = 0; k < result.numContacts(); ++k)
+                    depth = std::max(depth, result.getContact(k).penetration_depth);
+                return depth;
+            }
+            auto meets = [&](const fcl::CollisionGeometryd *ga, const fcl::CollisionGeometryd *gb) {
+                fcl::CollisionRequestd request;
+                fcl::CollisionResultd result;
+                return fcl::collide(ga, ta, gb, tb, request, result) > 0;
+            };
+            if (!meets(a.geometry.get(), b.geometry.get()))
+                return 0.0;
+            if (meshA && meshB)
+                return std::numeric_limits<double>::infinity();
+            const Shape &primitive = meshA ? b : a;
+            double lo = 0.0, hi = std::max({primitive.size.x(), primitive.size.y(), primitive.size.z()});
+            while (hi - lo > 1e-5)
+            {
+                const double mid = 0.5 * (lo + hi);
+                const auto g = eroded(primitive, mid);
+                const bool hit = g && (meshA ? meets(a.geometry.get(), g.get()) : meets(g.get(), b.geometry.get()));
+                (hit ? lo : hi) = mid;
+            }
+            return lo;
+        }
+
         double penetration(const Eigen::VectorXd &q, const std::vector<Pose> &poses, std::string *pair) const
         {
             (void)q;
             double deepest = 0.0;
-            fcl::CollisionRequestd request(64, true);
             for (const auto &p : pairs)
             {
                 const LinkInfo &A = links[static_cast<std::size_t>(p.first)], &B = links[static_cast<std::size_t>(p.second)];
@@ -1220,14 +1299,8 @@ namespace path_checker
                         const Pose Tb = poses[static_cast<std::size_t>(p.second)] * sb.origin;
                         if ((Ta * sa.center - Tb * sb.center).norm() > sa.radius + sb.radius)
                             continue;
-                        fcl::CollisionResultd result;
                         const fcl::Transform3d fa(Ta.matrix()), fb(Tb.matrix());
-                        if (fcl::collide(sa.geometry.get(), fa, sb.geometry.get(), fb, request, result) == 0)
-                            continue;
-                        double depth = 0.0;
-                        for (std::size_t k = 0; k < result.numContacts(); ++k)
-                            depth = std::max(depth, result.getContact(k).penetration_depth);
-                        if (depth > deepest)
+                        const double depth = pairDepth(sa, fa, sb, fb);                        if (depth > deepest)
                         {
                             deepest = depth;
                             if (pair)

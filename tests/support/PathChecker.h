@@ -47,8 +47,12 @@
  *    adjacent (links of one model whose rigid bodies are joined by one joint with degrees of
  *    freedom), and the pairs disabled by the documentation (<disable_collisions>) or the scenario
  *    (disable_collisions). A pair collides when its penetration depth exceeds
- *    CheckerTolerances::penetration (touching, as a ball resting on its support with a 2 mm
- *    placement margin never does, is allowed); a geometry wholly inside a mesh is not seen;
+ *    CheckerTolerances::penetration (touching is allowed; a ball resting on its support with the
+ *    2 mm placement margin does not even touch). Depth: FCL's contact depth between primitives;
+ *    between a mesh and a primitive (FCL reports zero depth there) the largest erosion of the
+ *    primitive that still meets the mesh, i.e. how deep the mesh surface reaches into it; two
+ *    meshes in contact count as colliding. A primitive wholly inside a closed mesh without
+ *    touching its surface is not seen;
  *  - jumps: the largest displacement, between consecutive configurations, of any link origin and
  *    of any corner of the bounding box of any collision shape (so that a rotation of a body
  *    about its own origin counts too);

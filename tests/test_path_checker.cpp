@@ -129,15 +129,15 @@ namespace
         return r.message;
     }
 
-    /** Where a jump of the OMPL route is, in the library's own terms: its configuration-space distance,
-        and whether its ends are states of the solution before interpolate() (IPs). */
-    std::string jumpDiagnosis(const Planned &p, const pc::CheckReport &r)
+    /** Where a problem of the OMPL route is, in the library's own terms: the step from state i-1 to i,
+        its configuration-space distance, whether its ends are states of the solution before
+        interpolate() (IPs), and how many states before i-1 are copies of it. */
+    std::string stepDiagnosis(const Planned &p, int i, const std::string &what)
     {
-        if (r.jumpIndex <= 0 || !p.device)
+        if (i <= 0 || !p.device)
             return "";
         const auto &cs = p.device->configurationSpace();
-        const Eigen::VectorXd &a = p.ompl[static_cast<std::size_t>(r.jumpIndex - 1)].q,
-                              &b = p.ompl[static_cast<std::size_t>(r.jumpIndex)].q;
+        const Eigen::VectorXd &a = p.ompl[static_cast<std::size_t>(i - 1)].q, &b = p.ompl[static_cast<std::size_t>(i)].q;
         auto ip = [&](const Eigen::VectorXd &q) {
             for (std::size_t k = 0; k < p.omplBefore.size(); ++k)
                 if (cs.distance(q, p.omplBefore[k]) < 1e-9)
@@ -145,15 +145,15 @@ namespace
             return std::string("an interpolated state");
         };
         int copies = 0;
-        for (int j = r.jumpIndex - 2; j >= 0 && cs.distance(p.ompl[static_cast<std::size_t>(j)].q, a) < 1e-9; --j)
+        for (int j = i - 2; j >= 0 && cs.distance(p.ompl[static_cast<std::size_t>(j)].q, a) < 1e-9; --j)
             ++copies;
         std::ostringstream out;
-        out << "largest step: states " << r.jumpIndex - 1 << " (" << ip(a) << ") -> " << r.jumpIndex << " (" << ip(b)
-            << "), library configuration-space distance " << cs.distance(a, b) << " (interpolated to ~" << kStep
-            << "); the " << copies << " states before state " << r.jumpIndex - 1 << " are copies of it";
+        out << what << ": states " << i - 1 << " (" << ip(a) << ", \"" << p.ompl[static_cast<std::size_t>(i - 1)].state
+            << "\") -> " << i << " (" << ip(b) << ", \"" << p.ompl[static_cast<std::size_t>(i)].state
+            << "\"), library configuration-space distance " << cs.distance(a, b) << " (interpolated to ~" << kStep
+            << "); the " << copies << " states before state " << i - 1 << " are copies of it\n";
         return out.str();
-    }
-}  // namespace
+    }}  // namespace
 
 // ------------------------------------------------------------------------------- consistency
 
@@ -375,7 +375,9 @@ TEST_P(PlannedPath, InterpolatedOmplSolutionPassesTheChecker)
     const pc::World checker(scenarioFile(scenario));
     const pc::CheckReport r = checker.check(p.ompl);
     std::cout << "[ checker ] OMPL route, " << p.omplStatesBefore << " states interpolated to " << p.ompl.size()
-              << "; " << r.message << "\n" << jumpDiagnosis(p, r) << std::endl;
+              << "; " << r.message << "\n"
+              << stepDiagnosis(p, r.jumpIndex, "largest step") << stepDiagnosis(p, r.leaf.firstViolation, "first leaf violation")
+              << std::endl;
     for (const auto &kv : r.residuals)
         EXPECT_LE(kv.second.max, 1e-3) << kv.first << " residual\n" << r.message << "\n" << p.summary;
     EXPECT_LE(r.leaf.max, 1e-3) << r.message << "\n" << p.summary;
@@ -520,6 +522,8 @@ TEST_F(Mutations, ArmPushedIntoTheTableOrBox)
     ASSERT_TRUE(found) << "no arm motion from state " << i << " reaches the table or the box";
     path[static_cast<std::size_t>(i)].q = q;
     const pc::CheckReport r = checker_->check(path);
+    std::cout << "[ checker ] state " << i << " pushed: " << r.collisionPair << ", " << r.maxPenetration << " m deep"
+              << std::endl;
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.firstCollision, i) << r.message;
     EXPECT_EQ(r.collisionStates, 1) << r.message;

@@ -179,12 +179,12 @@ TEST_P(CheckerConsistency, ForwardKinematicsMatchesTheLibrary)
         libraryJoints += j.nq > 0 ? 1 : 0;
     EXPECT_EQ(static_cast<int>(checker.jointCoordinates().size()), libraryJoints);
 
+    EXPECT_GE(checker.contactNames().size(), 2u);
     std::mt19937 rng(20261217);
     model::DeviceData data(device);
     double worst = 0.0;
     for (int k = 0; k < 300; ++k)
     {
-        // Our sampler on even draws, the library's start and goal perturbed on odd ones.
         Eigen::VectorXd q = checker.randomConfiguration(rng);
         const std::vector<pc::Pose> poses = checker.forwardKinematics(q);
         device.forwardKinematics(q, data);
@@ -206,8 +206,64 @@ TEST_P(CheckerConsistency, ForwardKinematicsMatchesTheLibrary)
             const pc::Pose P = checker.framePose(poses, frame);
             ASSERT_LT(std::max((T.p - P.translation()).norm(), (T.R - P.linear()).norm()), 1e-9) << frame;
         }
+        // Contact polygons: the library's frame has its origin at the centroid and X along the normal.
+        for (const std::string &contact : checker.contactNames())
+        {
+            const int f = device.findFrame(contact);
+            ASSERT_GE(f, 0) << contact;
+            const model::Transform &T = data.framePoses[static_cast<std::size_t>(f)];
+            Eigen::Vector3d c, n;
+            checker.contactPlane(poses, contact, c, n);
+            ASSERT_LT((T.p - c).norm(), 1e-9) << contact;
+            ASSERT_LT((T.R.col(0) - n).norm(), 1e-9) << contact;
+        }
     }
     EXPECT_LT(worst, 1e-9);
+}
+
+TEST(CheckerKinematics, EveryJointTypeAndABranchingTreeMatchTheLibrary)
+{
+    // The same world built with the library's Device by hand (tests/data/checker_kinematics.yaml).
+    const std::string dir = std::string(OMPL_MANIP_SOURCE_DIR) + "/tests/data/";
+    const std::string models = std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/";
+    const pc::World checker(dir + "checker_kinematics.yaml");
+    model::Device device;
+    using model::Transform;
+    device.addUrdfModel("table", models + "table.urdf", model::RootJoint::fixed(Transform::fromXyzRpy({0.2, 0, 0.75}, {0, 0, 0})));
+    device.addUrdfModel("planar3", models + "planar3.urdf",
+                        model::RootJoint::fixed(Transform::fromXyzRpy({0, 0.3, 1.0}, {0.2, -0.1, 0.5})));
+    device.addUrdfModel("tree", dir + "checker_tree.urdf",
+                        model::RootJoint::floating({-0.5, -0.6, -0.2}, {0.7, 0.4, 0.8},
+                                                   Transform::fromXyzRpy({0.1, -0.2, 0.9}, {0, 0.3, -1.0})));
+    device.addUrdfModel("disc", models + "disc.urdf",
+                        model::RootJoint::planar({-0.5, -0.4}, {0.5, 0.4}, Transform::fromXyzRpy({0, 0, 0.76}, {0, 0, 0.3})));
+    ASSERT_EQ(checker.nq(), device.nq());
+    std::set<model::JointType> types;
+    for (const auto &jc : checker.jointCoordinates())
+    {
+        const int j = device.findJoint(jc.first);
+        ASSERT_GE(j, 0) << jc.first;
+        EXPECT_EQ(device.joints()[static_cast<std::size_t>(j)].iq, jc.second) << jc.first;
+        types.insert(device.joints()[static_cast<std::size_t>(j)].type);
+    }
+    EXPECT_EQ(types.size(), 5u) << "revolute, continuous, prismatic, planar and floating joints";
+    std::mt19937 rng(7);
+    model::DeviceData data(device);
+    for (int k = 0; k < 300; ++k)
+    {
+        const Eigen::VectorXd q = checker.randomConfiguration(rng);
+        ASSERT_TRUE(device.configurationSpace().satisfiesBounds(q)) << q.transpose();
+        const std::vector<pc::Pose> poses = checker.forwardKinematics(q);
+        device.forwardKinematics(q, data);
+        for (std::size_t l = 0; l < checker.linkNames().size(); ++l)
+        {
+            const int li = device.findLink(checker.linkNames()[l]);
+            ASSERT_GE(li, 0) << checker.linkNames()[l];
+            const model::Transform &T = data.linkPoses[static_cast<std::size_t>(li)];
+            ASSERT_LT(std::max((T.p - poses[l].translation()).norm(), (T.R - poses[l].linear()).norm()), 1e-9)
+                << checker.linkNames()[l] << " at sample " << k;
+        }
+    }
 }
 
 TEST_P(CheckerConsistency, CollisionPairsMatchTheLibrary)

@@ -1483,6 +1483,28 @@ namespace path_checker
         return out;
     }
 
+    std::vector<std::string> World::contactNames() const
+    {
+        std::vector<std::string> out;
+        for (const auto &c : impl_->contacts)
+            out.push_back(c.name);
+        return out;
+    }
+
+    void World::contactPlane(const std::vector<Pose> &links, const std::string &contact, Eigen::Vector3d &centroid,
+                             Eigen::Vector3d &normal) const
+    {
+        for (const auto &c : impl_->contacts)
+            if (c.name == contact)
+            {
+                const Pose &P = links[static_cast<std::size_t>(c.link)];
+                centroid = P * c.centroid;
+                normal = P.linear() * c.normal;
+                return;
+            }
+        fail("unknown contact '" + contact + "'");
+    }
+
     std::vector<std::pair<std::string, int>> World::jointCoordinates() const
     {
         std::vector<std::pair<std::string, int>> out;

@@ -182,6 +182,11 @@ namespace path_checker
         /** \brief World pose of a gripper or handle frame ("ur5/gripper", "ball/handle"), from link poses. */
         Pose framePose(const std::vector<Pose> &links, const std::string &frame) const;
         std::vector<std::string> frameNames() const;  ///< grippers and handles
+        /** \brief Contact polygons ("model/contact") and, from link poses, their world centroid and
+            outward normal (right-hand rule on the vertex order). */
+        std::vector<std::string> contactNames() const;
+        void contactPlane(const std::vector<Pose> &links, const std::string &contact, Eigen::Vector3d &centroid,
+                          Eigen::Vector3d &normal) const;
         /** \brief Joint names ("model/joint") with degrees of freedom, in configuration order, and their first
             coordinate. */
         std::vector<std::pair<std::string, int>> jointCoordinates() const;

@@ -38,10 +38,16 @@
  *    a residual is max(translation error [m], rotation error [rad]). Every object not held by a
  *    grasp of the state is placed (objects with a fixed root are not placed: they only must not
  *    move); in "… | preplace" the object of the pair is held and pre-placed instead;
- *  - leaf invariance: an object not held does not move relative to the link of the support it
- *    rests on (at the state where it was last put down, or the path's start); a held object does
- *    not move relative to its gripper frame while the same gripper holds it. When an object's
- *    status changes (grasped, released) the reference is the configuration just before;
+ *  - leaf invariance (max(translation, rotation angle) of the change of a relative pose): an
+ *    object not held does not move relative to the link of the support it rests on; a held object
+ *    does not move relative to its gripper frame while the same gripper holds it (only the
+ *    object's root link is compared, not the inner joints of an articulated object). The status
+ *    of an object (held by g, or not held) comes from each configuration's state; "… | intersec"
+ *    keeps the current one. A change of status must happen at a configuration where both the old
+ *    and the new status hold (within the residual tolerance): the one before the change (as
+ *    ManipulationPath labels it: the motion's state) or the first one after it (as a state's
+ *    priority labels it); that configuration is the new reference. A change with neither counts
+ *    as a leaf violation of the smaller of the two residuals;
  *  - collisions: FCL boxes, cylinders, spheres and meshes of every link; pairs are every two links
  *    except both static, rigidly attached (no joint with degrees of freedom between them),
  *    adjacent (links of one model whose rigid bodies are joined by one joint with degrees of

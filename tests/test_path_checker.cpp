@@ -664,6 +664,12 @@ TEST_F(Mutations, WrongStart)
     EXPECT_FALSE(r.ok);
     EXPECT_FALSE(r.startOk) << r.message;
     EXPECT_TRUE(r.goalOk) << r.message;
+    // A NaN never passes.
+    std::vector<pc::PathState> nan = *path_;
+    nan[nan.size() / 2].q[0] = std::numeric_limits<double>::quiet_NaN();
+    const pc::CheckReport rn = checker_->check(nan);
+    EXPECT_FALSE(rn.ok) << rn.message;
+    EXPECT_EQ(rn.bounds.firstViolation, static_cast<int>(nan.size() / 2)) << rn.message;
     // And a wrong goal: the ball released where it is.
     std::vector<pc::PathState> path2 = *path_;
     path2.back().q[coordinate("ball/root_joint") + 2] += 0.01;

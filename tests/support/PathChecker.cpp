@@ -1632,6 +1632,8 @@ namespace path_checker
             return r;
         }
         auto note = [](ResidualStat &s, double value, int index, double limit, const std::string &what) {
+            if (std::isnan(value))
+                value = std::numeric_limits<double>::infinity();  // never a silent pass
             if (value > s.max)
             {
                 s.max = value;
@@ -1774,8 +1776,8 @@ namespace path_checker
             }
 
             // Collisions.
-            std::string pair;
-            const double depth = w.penetration(s.q, poses, &pair);
+            std::string pair = "(non-finite configuration)";
+            const double depth = s.q.allFinite() ? w.penetration(s.q, poses, &pair) : std::numeric_limits<double>::infinity();
             if (depth > r.maxPenetration)
                 r.maxPenetration = depth;
             if (depth > tol.penetration)
@@ -1805,8 +1807,9 @@ namespace path_checker
             }
 
             // Limits.
-            std::string what;
-            note(r.bounds, w.boundsError(s.q, &what), index, tol.bounds, what);
+            std::string what = "a non-finite coordinate";
+            note(r.bounds, s.q.allFinite() ? w.boundsError(s.q, &what) : std::numeric_limits<double>::infinity(), index,
+                 tol.bounds, what);
             previous = poses;
         }
 

@@ -56,7 +56,7 @@ namespace
     /** Densification of the written path (configuration-space distance), and the per-solve limit: 10 s,
         twelve times that under AddressSanitizer (./run test's second pass), which slows planning about
         ten-fold (pick-and-place on the "states" graph, seed 4: 2.1 s in Release, 22.5 s under ASan, both
-        alone on this project's 2-core machine; the other seeds below solve in 0.1-1 s in Release). */
+        alone on this project's 2-core machine; seed 6 about 2 s, the other runs below 0.1-1 s in Release). */
     constexpr double kStep = 0.005;
 #if defined(__SANITIZE_ADDRESS__)
     constexpr double kTimeLimit = 120.0;

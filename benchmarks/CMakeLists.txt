@@ -4,7 +4,8 @@ target_link_libraries(bench_kinematics ompl_manip_demo_scenes)
 add_executable(bench_projection bench_projection.cpp)
 target_link_libraries(bench_projection ompl_manip_demo_scenes)
 
-add_executable(bench_constrained_planning bench_constrained_planning.cpp problems/ConstrainedProblems.cpp)
+add_executable(bench_constrained_planning bench_constrained_planning.cpp problems/ConstrainedProblems.cpp
+  problems/ChainMazeProblems.cpp)
 target_link_libraries(bench_constrained_planning ompl_manip_demo_scenes)
 
 add_executable(bench_path_projection bench_path_projection.cpp)

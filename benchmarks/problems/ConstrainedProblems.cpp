@@ -1,6 +1,7 @@
 #include "ConstrainedProblems.h"
 
 #include "DemoScenes.h"
+#include "../common/Continuation.h"
 
 #include <ompl_manip/collision/CollisionChecker.h>
 #include <ompl_manip/constraints/Functions.h>
@@ -338,11 +339,25 @@ namespace ompl_manip
             }
         }  // namespace
 
-        PathQuality measurePath(const ob::ConstrainedStateSpace &space, const ompl::geometric::PathGeometric &path,
-                                double stepBound)
+        PathQuality measurePath(const ob::ConstrainedStateSpace &space, const ompl::geometric::PathGeometric &path)
         {
             PathQuality quality;
             const ob::Constraint &constraint = *space.getConstraint();
+            const unsigned int n = space.getAmbientDimension(), m = constraint.getCoDimension();
+            ContinuationSettings cs;
+            cs.step = 0.01;   // densified steps are at most lambda * delta (0.1 here): ~10 traced points each
+            cs.maxGap = 0.03;
+            cs.endTolerance = 1e-3;
+            Continuation continuation(
+                static_cast<int>(n), static_cast<int>(m),
+                [&constraint](const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::Ref<Eigen::VectorXd> value,
+                              Eigen::Ref<Eigen::MatrixXd> jacobian) {
+                    constraint.function(q, value);
+                    constraint.jacobian(q, jacobian);
+                },
+                cs);
+            // No bounds: the states are within them (the validity checkers see to it), and a step
+            // along a joint limit has its unconstrained nearest points just beyond it.
             Eigen::VectorXd f(constraint.getCoDimension()), x(space.getAmbientDimension());
             const Eigen::VectorXd *previous = nullptr;
             Eigen::VectorXd last(space.getAmbientDimension()), current(space.getAmbientDimension());
@@ -353,9 +368,9 @@ namespace ompl_manip
                 {
                     const double step = (state - last).norm();
                     quality.largestStep = std::max(quality.largestStep, step);
-                    if (step > stepBound)
-                        ++quality.jumps;
                     current = state;
+                    if (continuation.trace(last, current) != Continuation::Outcome::Reached)
+                        ++quality.jumps;
                     if (!refines(constraint, last, current, 3))
                         ++quality.discontinuities;
                     for (int k = 1; k <= 4; ++k)

@@ -84,7 +84,12 @@ namespace ompl_manip
             double maxViolation{0.0};       ///< max ‖F‖ over the densified states
             double maxChordViolation{0.0};  ///< max ‖F‖ at 4 points on each straight step between them
             double largestStep{0.0};        ///< longest step between consecutive densified states
-            std::size_t jumps{0};           ///< steps longer than stepBound
+            /** Steps a → b between consecutive densified states whose dense continuation
+                (common/Continuation.h: the nearest point of the constraint set to the straight
+                path a → b, traced from a in chord steps of at most 0.01) does not end at b, or
+                cannot be continued: the step leaves a's branch. Independent of any step-length
+                rule (both spaces keep their steps below lambda * delta by construction). */
+            std::size_t jumps{0};
             /** Steps that refinement does not resolve: bisecting the step and projecting the midpoint
                 (the constraint's project()), recursively 3 times, some half keeps more than 3/4 of
                 its parent's length, or a projection fails. A continuous path refines into halves;
@@ -98,8 +103,7 @@ namespace ompl_manip
             (every edge replaced by the space's geodesic, computed with interpolate = true; an edge whose
             geodesic stops short continues straight to the next solution state) and measure it.
             Thread safety: that of the space's discreteGeodesic and the constraint's project(). */
-        PathQuality measurePath(const ompl::base::ConstrainedStateSpace &space, const ompl::geometric::PathGeometric &path,
-                                double stepBound);
+        PathQuality measurePath(const ompl::base::ConstrainedStateSpace &space, const ompl::geometric::PathGeometric &path);
     }  // namespace benchmarks
 }  // namespace ompl_manip
 

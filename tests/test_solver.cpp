@@ -284,6 +284,12 @@ TEST(NewtonRaphson, InvalidInput)
     EXPECT_EQ(solver.solve(q), SolverStatus::InvalidInput);
     Vec wrong = Vec::Constant(3, 0.5);
     EXPECT_EQ(solver.solve(wrong), SolverStatus::InvalidInput);
+    // A configuration with a NaN or infinite coordinate satisfies no constraint (its error is NaN:
+    // every projector's "q0 must satisfy the constraints" check relies on this).
+    q << std::numeric_limits<double>::quiet_NaN(), 0.5;
+    EXPECT_FALSE(solver.isSatisfied(q));
+    q << std::numeric_limits<double>::infinity(), 0.5;
+    EXPECT_FALSE(solver.isSatisfied(q));
     EXPECT_STRNE(solverStatusName(SolverStatus::InvalidInput), solverStatusName(SolverStatus::Singular));
     // Bad construction.
     EXPECT_THROW(NewtonRaphsonSolver(box(3, -1, 1), single(sphere(2))), std::invalid_argument);

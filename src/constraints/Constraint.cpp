@@ -228,7 +228,7 @@ namespace ompl_manip
             {
                 auto seg = buffer.col(0).segment(row, levelRows_[l]);
                 error(l, q, ws, seg, nullptr);
-                if (seg.norm() > tolerance)
+                if (!(seg.norm() <= tolerance))  // a NaN error (a NaN configuration) is not satisfied
                     return false;
                 row += levelRows_[l];
             }

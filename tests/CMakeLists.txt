@@ -14,13 +14,14 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 
-# ompl_manip_add_test(NAME [NO_SANITIZER] SOURCES...): NO_SANITIZER labels the suite
-# "no_sanitizer"; ./run test skips such suites in its ASan+UBSan pass. Use it for suites whose
+# ompl_manip_add_test(NAME [NO_SANITIZER] [TIMEOUT SECONDS] SOURCES...): NO_SANITIZER labels the
+# suite "no_sanitizer"; ./run test skips such suites in its ASan+UBSan pass. Use it for suites whose
 # states are allocated inside Debian's prebuilt libompl (ompl::base::ConstrainedStateSpace):
 # under ASan our build and libompl disagree on Eigen's aligned allocation, and ASan reports a
-# bad free inside libompl that is not ours to fix.
+# bad free inside libompl that is not ours to fix. TIMEOUT sets CTest's TIMEOUT of every test of
+# the suite (a test still running then fails): for suites that check that calls return.
 function(ompl_manip_add_test NAME)
-  cmake_parse_arguments(ARG "NO_SANITIZER" "" "" ${ARGN})
+  cmake_parse_arguments(ARG "NO_SANITIZER" "TIMEOUT" "" ${ARGN})
   if(NOT ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "ompl_manip_add_test(${NAME} ...): no source files given")
   endif()
@@ -33,10 +34,14 @@ function(ompl_manip_add_test NAME)
   # ompl_manip already exports this definition publicly; repeating the identical value
   # keeps the suites usable if that ever changes (CMake drops the duplicate).
   target_compile_definitions(${NAME} PRIVATE OMPL_MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set(properties LABELS "${labels}")
+  if(ARG_TIMEOUT)
+    list(APPEND properties TIMEOUT ${ARG_TIMEOUT})
+  endif()
   gtest_discover_tests(${NAME}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${labels}")
+    PROPERTIES ${properties})
 endfunction()
 
 # model layer
@@ -61,6 +66,13 @@ ompl_manip_add_test(test_continuous_projected_space NO_SANITIZER test_continuous
 
 # projection layer
 ompl_manip_add_test(test_projectors test_projectors.cpp)
+
+# calls that must return whatever their input (projectors, ContinuousProjectedStateSpace,
+# RRTConnect on the planar chains of benchmarks/problems/ChainMazeProblems.h); each test fails if
+# it runs longer than 120 s (its own watchdog gives up on a call after 20 s)
+ompl_manip_add_test(test_hang_regressions NO_SANITIZER TIMEOUT 120 test_hang_regressions.cpp
+  ${PROJECT_SOURCE_DIR}/benchmarks/problems/ChainMazeProblems.cpp)
+target_include_directories(test_hang_regressions PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/problems)
 
 # graph layer: Graph of Constraint, GraphStateSpace, Manipulation-RRT
 ompl_manip_add_test(test_constraint_graph test_constraint_graph.cpp)

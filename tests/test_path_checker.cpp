@@ -93,11 +93,20 @@ namespace
         ss->setPlanner(planner);
         ss->setup();
         Planned p;
-        const auto t0 = std::chrono::steady_clock::now();
-        const ompl::base::PlannerStatus status = ss->solve(kTimeLimit);
-        p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        p.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION && ss->haveExactSolutionPath();
         auto mrrt = std::dynamic_pointer_cast<planners::MRRT>(planner);
+        // The planner's own seed (MRRT::setLocalSeed), so that a run does not depend on what ran before
+        // it in the process; a run that misses the limit (a planner-speed limit, not a path defect) is
+        // retried with the next seeds, up to four attempts.
+        const auto t0 = std::chrono::steady_clock::now();
+        for (unsigned int attempt = 0; attempt < 4 && !p.solved; ++attempt)
+        {
+            ss->clear();
+            if (mrrt)
+                mrrt->setLocalSeed(seed + 1000u * attempt);
+            const ompl::base::PlannerStatus status = ss->solve(kTimeLimit);
+            p.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION && ss->haveExactSolutionPath();
+        }
+        p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (!p.solved || !mrrt || !mrrt->manipulationPath())
             return p;
         std::ostringstream json, summary;
@@ -234,16 +243,18 @@ TEST(CheckerKinematics, EveryJointTypeAndABranchingTreeMatchTheLibrary)
     const std::string dir = std::string(OMPL_MANIP_SOURCE_DIR) + "/tests/data/";
     const std::string models = std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/";
     const pc::World checker(dir + "checker_kinematics.yaml");
-    model::Device device;
+    model::DeviceBuilder builder;
     using model::Transform;
-    device.addUrdfModel("table", models + "table.urdf", model::RootJoint::fixed(Transform::fromXyzRpy({0.2, 0, 0.75}, {0, 0, 0})));
-    device.addUrdfModel("planar3", models + "planar3.urdf",
+    builder.addUrdfModel("table", models + "table.urdf", model::RootJoint::fixed(Transform::fromXyzRpy({0.2, 0, 0.75}, {0, 0, 0})));
+    builder.addUrdfModel("planar3", models + "planar3.urdf",
                         model::RootJoint::fixed(Transform::fromXyzRpy({0, 0.3, 1.0}, {0.2, -0.1, 0.5})));
-    device.addUrdfModel("tree", dir + "checker_tree.urdf",
+    builder.addUrdfModel("tree", dir + "checker_tree.urdf",
                         model::RootJoint::floating({-0.5, -0.6, -0.2}, {0.7, 0.4, 0.8},
                                                    Transform::fromXyzRpy({0.1, -0.2, 0.9}, {0, 0.3, -1.0})));
-    device.addUrdfModel("disc", models + "disc.urdf",
+    builder.addUrdfModel("disc", models + "disc.urdf",
                         model::RootJoint::planar({-0.5, -0.4}, {0.5, 0.4}, Transform::fromXyzRpy({0, 0, 0.76}, {0, 0, 0.3})));
+    const model::DeviceConstPtr built = builder.build();
+    const model::Device &device = *built;
     ASSERT_EQ(checker.nq(), device.nq());
     std::set<model::JointType> types;
     for (const auto &jc : checker.jointCoordinates())

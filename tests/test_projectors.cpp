@@ -416,11 +416,15 @@ TEST(ProjectorParabola, ContinuousProjectorsRefuseEverySegmentAndStayOnTheStartB
             if (t == ProjectorType::Progressive)
             {
                 // σ = 2 everywhere on y = 1, so λ never falls below λ_min: Progressive walks along y = 1
-                // (IPs toward x = τ, then repeats) until its budget of N_max IPs per unit length of the
-                // input segment is spent, and returns all of them: depth 0 .. ⌊N_max d⌋ + 1.
+                // toward x = τ; once there, the next IP projects back onto the current one, a step that
+                // does not move, and the path is refused (it used to repeat that IP until its budget of
+                // N_max IPs per unit length was spent). Never more than depth 0 .. ⌊N_max d⌋ + 1, and no
+                // IP repeated.
                 const double d = std::hypot(tau, 2.0);
-                EXPECT_EQ(r.points.size(),
+                EXPECT_LE(r.points.size(),
                           static_cast<std::size_t>(std::floor(p->settings().maxPointsPerUnitLength * d)) + 2);
+                for (std::size_t i = 1; i < r.points.size(); ++i)
+                    EXPECT_GT((r.points[i] - r.points[i - 1]).norm(), 1e-9) << "IP " << i << " repeats IP " << i - 1;
             }
             else if (t == ProjectorType::Global && tau > 0.0)
             {

@@ -222,7 +222,13 @@ namespace ompl_manip
 
         // ------------------------------------------------------------------ Progressive (Alg. 2.1)
         bool ProgressiveProjector::doProject(const Eigen::Ref<const Eigen::VectorXd> &q0,
-                                             const Eigen::Ref<const Eigen::VectorXd> &qeIn, PathProjection &result)
+                                             const Eigen::Ref<const Eigen::VectorXd> &qe, PathProjection &result)
+        {
+            return progressive(q0, qe, result);
+        }
+
+        bool PathProjector::progressive(const Eigen::Ref<const Eigen::VectorXd> &q0,
+                                        const Eigen::Ref<const Eigen::VectorXd> &qeIn, PathProjection &result)
         {
             Eigen::VectorXd qe = qeIn;
             result.points.push_back(q0);
@@ -278,6 +284,10 @@ namespace ompl_manip
                     if (projected && insideBall(current, q, sigma))
                         break;
                 }
+                // A step that does not move (the projection falls back onto the current IP) makes no
+                // progress: the path is refused rather than walked in place until the budget ends.
+                if (!(tangentDistance(current, q) > 1e-9))
+                    return false;
                 result.points.push_back(q);
                 current = q;
             }
@@ -287,6 +297,10 @@ namespace ompl_manip
         bool GlobalProjector::doProject(const Eigen::Ref<const Eigen::VectorXd> &q0,
                                         const Eigen::Ref<const Eigen::VectorXd> &qe, PathProjection &result)
         {
+            // Where no row is active at the start (every inequality inactive), there is no continuity ball
+            // to grow: follow the straight path as Progressive does (samples pointwiseStep apart).
+            if (!(solver_.regularSigma(q0) > 0.0) && solver_.activeRows() == 0)
+                return progressive(q0, qe, result);
             const double K = lipschitzConstant();
             const double maxPoints = std::max(2.0, pointBudget(tangentDistance(q0, qe)));
             std::vector<Eigen::VectorXd> &Q = result.points;

@@ -468,11 +468,25 @@ namespace ompl_manip
                 return;
             }
             std::vector<ob::State *> geodesic;
-            discreteGeodesic(from, to, true, &geodesic);
+            const bool reached = discreteGeodesic(from, to, true, &geodesic);
             if (geodesic.size() < 2)
                 copyState(state, from);
-            else
+            else if (reached)
                 copyState(state, geodesicInterpolate(geodesic, std::min(t, 1.0)));
+            else
+            {
+                // The geodesic stops short of `to`: move by the length t · d(from, to) along it, and stay
+                // at `from` unless that brings the state at least half that length closer to `to`. A
+                // planner stepping toward an unreachable target (RRTConnect's connect loop, which does
+                // not poll its termination condition) then makes steps of a fixed length or none
+                // (RRTConnect stops when a step does not move), instead of ever shorter ones.
+                const double D = distance(from, to), step = std::min(t, 1.0) * D;
+                double length = 0.0;
+                for (std::size_t i = 1; i < geodesic.size(); ++i)
+                    length += distance(geodesic[i - 1], geodesic[i]);
+                const ob::State *chosen = length > 0.0 ? geodesicInterpolate(geodesic, std::min(1.0, step / length)) : from;
+                copyState(state, distance(chosen, to) <= D - 0.5 * std::min(step, length) ? chosen : from);
+            }
             for (ob::State *s : geodesic)
                 freeState(s);
         }

@@ -197,6 +197,9 @@ namespace ompl_manip
             /** \brief Step a → b inside the ball of radius sigmaA = certifiedSigma(a) (called right after it). */
             bool insideBall(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
                             double sigmaA);
+            /** \brief Alg. 2.1 (ProgressiveProjector; Global starts with it where no row is active). */
+            bool progressive(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &qe,
+                             PathProjection &result);
             /** \brief The IP budget of a path of (tangent) length d: N_max · d, at most maxPointsPerCall. */
             double pointBudget(double d) const;
 

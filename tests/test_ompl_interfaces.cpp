@@ -46,7 +46,7 @@ namespace
         std::shared_ptr<planners::MRRT> mrrt;
     };
 
-    Solved solve(tools::ScenarioWorld &world, affordance::Guidance guidance, double seconds)
+    Solved solve(tools::ScenarioWorld &world, affordance::Guidance guidance, double seconds, std::uint_fast32_t seed = 1)
     {
         const tools::ManipulationProblem problem = world.problem(guidance);
         Solved s;
@@ -54,6 +54,7 @@ namespace
         s.mrrt = std::make_shared<planners::MRRT>(s.ss->getSpaceInformation());
         s.mrrt->setLocalTargets(true);
         s.mrrt->setRange(0.35);
+        s.mrrt->setLocalSeed(seed);  // reproducible whatever ran before in the process
         s.ss->setPlanner(s.mrrt);
         s.ss->setup();
         s.ss->solve(seconds);
@@ -106,7 +107,7 @@ TEST_P(OmplInterfaces, SolutionInterpolatedCheckedAndSimplifiedStaysSound)
     for (int run = 0; run < 6 && solved < wanted; ++run)
     {
         SCOPED_TRACE("run " + std::to_string(run));
-        Solved s = solve(world, GetParam(), kSolveLimit);
+        Solved s = solve(world, GetParam(), kSolveLimit, 7001u + static_cast<std::uint_fast32_t>(run));
         if (!s.ss->haveExactSolutionPath())
             continue;
         ++solved;

@@ -71,6 +71,7 @@ namespace ompl_manip
             if (!space_)
                 throw ompl::Exception(getName() + ": the state space must be an ompl_manip graph::GraphStateSpace");
             spacePtr_ = std::dynamic_pointer_cast<graph::GraphStateSpace>(si_->getStateSpace());
+            walker_.reset();  // made for this space on first use
             const auto &g = space_->graph();
             weights_.assign(g.transitionCount(), 0.0);
             for (std::size_t t = 0; t < g.transitionCount(); ++t)
@@ -289,12 +290,20 @@ namespace ompl_manip
         {
             // All or nothing, samples checked by bisection (van der Corput order), so that a collision in
             // the middle of a long connection is found early.
-            model::PathWalker walker(space_->configurationSpace());
+            model::PathWalker &walker = pathWalker();
             return walker
                 .walk(path.points, tp.pathProjector().curve(path.points),
                       [this](const Eigen::Ref<const Eigen::VectorXd> &q) { return isValid(q); },
                       model::WalkOrder::Bisection, walkSettings(), [this]() { return ptc_ && (*ptc_)(); })
                 .valid();
+        }
+
+        model::PathWalker &MRRT::pathWalker()
+        {
+            // One walker per planner: its sample buffers are reused by every extension and connection.
+            if (!walker_)
+                walker_ = std::make_unique<model::PathWalker>(space_->configurationSpace());
+            return *walker_;
         }
 
         bool MRRT::isValid(const Eigen::Ref<const Eigen::VectorXd> &q)
@@ -306,7 +315,7 @@ namespace ompl_manip
         bool MRRT::validPrefix(graph::TransitionProjector &tp, projection::PathProjection &path, bool *collided)
         {
             auto &P = path.points;
-            model::PathWalker walker(space_->configurationSpace());
+            model::PathWalker &walker = pathWalker();
             const auto valid = [this](const Eigen::Ref<const Eigen::VectorXd> &q) { return isValid(q); };
             const auto interrupt = [this]() { return ptc_ && (*ptc_)(); };
             const model::WalkResult r =

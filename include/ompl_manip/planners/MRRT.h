@@ -207,6 +207,8 @@ namespace ompl_manip
             bool validPrefix(graph::TransitionProjector &tp, projection::PathProjection &path, bool *collided = nullptr);
             /** \brief The walker's settings: the validity-checking resolution as configuration-space step. */
             model::WalkSettings walkSettings() const;
+            /** \brief The planner's walker (scratch reused from walk to walk). */
+            model::PathWalker &pathWalker();
             /** \brief Whether the whole path is collision-free (connections: all or nothing). */
             bool pathValid(graph::TransitionProjector &tp, const projection::PathProjection &path);
             bool isValid(const Eigen::Ref<const Eigen::VectorXd> &q);
@@ -227,6 +229,7 @@ namespace ompl_manip
             std::vector<int> tracked_;  // crossing transitions whose leaves are recorded
 
             std::vector<std::unique_ptr<graph::TransitionProjector>> projectors_;
+            std::unique_ptr<model::PathWalker> walker_;
             const ompl::base::PlannerTerminationCondition *ptc_{nullptr};  // during solve()
             constraints::FunctionWorkspace functions_;
             std::shared_ptr<spaces::ConfigurationStateSampler> sampler_;

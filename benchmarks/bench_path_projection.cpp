@@ -21,11 +21,16 @@
  *    continuity ball; it says nothing of the converged projection, and Global's certificate (a
  *    union of two balls covers the segment) accepts most of these jumps.
  *
- * Every success is verified independently of the projectors: the claimed path
- * proj(straight(p_i, p_{i+1})) between consecutive returned points is sampled every 5 mm (mrad),
- * and every gap above 50 mm (mrad) between consecutive samples is bisected until it closes, or
- * declared a jump when 40 bisections leave it open. "verified" = fraction of the successes that
- * pass; a continuous method's unverified success is a false positive.
+ * Every success is verified independently of the projectors, by the dense continuation of
+ * common/Continuation.h: a projector claims that proj(straight(p_i, p_{i+1})) is a continuous
+ * path between consecutive returned points; the continuation traces, from p_i, the point of the
+ * constraint set nearest to straight(p_i, p_{i+1})(t) in chord steps of 1 mm (5 mrad for the UR5),
+ * each solved from the previous traced point so that it cannot leave p_i's branch, and the piece
+ * holds if the trace ends at p_{i+1} (within 1e-3). A piece whose trace ends elsewhere (another
+ * branch) or cannot be continued (a fold, a singular point) is a jump. "verified" = fraction of
+ * the successes whose every piece holds; a continuous method's unverified success is a false
+ * positive. (This replaces a sampled pointwise projection whose gaps were bisected: that check
+ * followed the projectors' own Newton map, not an independent branch.)
  *
  * UR5-like arm welding task (Table 2.2, Fig. 2.6): demos/models/ur5.urdf alone, gripper frame
  * demos::ur5GripperPlacement(), the gripper on the horizontal line through the "ready" pose
@@ -43,22 +48,22 @@
  *      it (s₁, s₂ uniform in [0.1, 1.2] rad). The existence of a path is established by the trace
  *      (points on the constraint set, at most 5 mrad apart), not by any projector under test.
  *      False negative = refusal of such a segment.
- *  (B) "ur5_random": pairs of random projected configurations across the elbow branches (same
- *      wrist_2). A pair is kept as feasible if the fine pointwise projection of its straight
- *      segment is continuous (the verification above applied to (q0, qe)) or if a continuous
- *      projector connects it with a verified path. False negative = refusal of a pair whose
- *      straight projection is continuous (a criterion that involves no projector); the rate over
- *      all kept pairs is printed too (biased toward the projector that kept them, mostly RHP).
+ *  (B) "ur5_random", random UR5 pairs across the elbow: pairs of random projected configurations
+ *      on either side of the elbow (elbow joints of opposite signs, same wrist_2 within 0.1) at
+ *      most 3 rad apart, kept as feasible when the dense continuation of their straight segment
+ *      from q0 reaches qe (a continuous constrained path exists, and it is the continuous branch
+ *      of the projection of that very segment; no projector is involved). False refusal = a
+ *      projector's refusal of a feasible pair; t_avg = its mean time per projection.
  *  (C) "ur5_flip": pairs whose wrist_2 differ by π (wrist flipped): no continuous path exists,
  *      every continuous projector must refuse (the robot's Parabola).
  * Sensitivity: Progressive and Global again on (A) and (B) with N_max = 40.
  *
  * Timing: every projection is timed alone (steady_clock). A pass projects every segment --runs
- * times; the whole pass is repeated --passes times and t_avg / t_max are those of the pass with
- * the lowest average, which discounts preemption by other processes on a shared machine (one
- * 4 ms scheduling hiccup among the Circle's 200 projections adds 20 us to their mean); t_med is
- * the median over every pass. The answers (IPs, success) come from the first pass; every pass
- * and run must give the same answer, else the row says "(runs disagree)".
+ * times; the whole pass is repeated --passes times; t_avg, t_max and t_med are the plain mean,
+ * maximum and median over every projection of every pass (as the thesis reports them: on a shared
+ * machine a scheduling hiccup counts, and t_med shows how much of the mean it is). The answers
+ * (IPs, success) come from the first pass; every pass and run must give the same answer, else
+ * the row says "(runs disagree)".
  *
  * Reported per method: t_avg / t_max / t_med per projection,
  * N_ip = interpolation points other than the segment's end points (returned points − 2 on a
@@ -67,6 +72,7 @@
  * The last line is one JSON object.
  */
 #include "DemoScenes.h"
+#include "common/Continuation.h"
 
 #include <ompl_manip/constraints/Functions.h>
 #include <ompl_manip/projection/PathProjector.h>
@@ -134,92 +140,68 @@ namespace
         Vec q0, qe;
     };
 
-    enum class Continuity
-    {
-        Continuous,
-        Jump,
-        Failed  ///< a sample could not be projected
-    };
-
-    /** The independent check: is s ↦ proj(straight(a, b)(s)) continuous? Samples every `step`;
-        a gap above `gap` between consecutive projected samples is bisected (both halves) until
-        every piece is below `gap`, or declared a jump after 40 bisections. */
-    class ContinuityOracle
+    /** The independent reference (common/Continuation.h): the dense nearest-point continuation of
+        a straight segment a → b from a, on the constraint set `set`, in chord steps of `step`. */
+    class Reference
     {
     public:
-        ContinuityOracle(std::shared_ptr<const model::ConfigurationSpace> space, const constraints::ConstraintSet &set)
-          : space_(std::move(space)), solver_(space_, set)
+        Reference(std::shared_ptr<const model::ConfigurationSpace> space, const constraints::ConstraintSet &set,
+                  double step)
+          : space_(std::move(space)), set_(set), continuation_(space_->nq(), set.rows(), evaluator(), settings(step))
         {
-        }
-
-        Continuity check(const Eigen::Ref<const Vec> &a, const Eigen::Ref<const Vec> &b)
-        {
-            a_ = a;
-            b_ = b;
-            const int n = std::max(1, static_cast<int>(std::ceil(space_->distance(a, b) / step_)));
-            Vec prev = a, q;
-            double tPrev = 0.0;
-            for (int k = 1; k <= n; ++k)
+            Vec low(space_->nq()), high(space_->nq());
+            for (const model::Component &c : space_->components())
             {
-                const double t = static_cast<double>(k) / n;
-                if (!at(t, q))
-                    return Continuity::Failed;
-                const Continuity c = refine(tPrev, t, prev, q, 0);
-                if (c != Continuity::Continuous)
-                    return c;
-                prev = q;
-                tPrev = t;
+                low.segment(c.iq, c.nq) = c.lower;
+                high.segment(c.iq, c.nq) = c.upper;
             }
-            return Continuity::Continuous;
+            continuation_.setBounds(low, high);
         }
 
-        /** Every consecutive pair of a returned chain. */
+        /** Whether the branch of a reaches b along the straight segment (b on the set). */
+        benchmarks::Continuation::Outcome trace(const Vec &a, const Vec &b)
+        {
+            return continuation_.trace(a, b);
+        }
+        /** A returned chain of interpolation points: every piece p_i → p_{i+1} traces from p_i to
+            p_{i+1} (the projector claims proj(straight(p_i, p_{i+1})) is continuous: its branch from
+            p_i must end at p_{i+1}, else the chain jumps between branches). */
         bool verify(const std::vector<Vec> &points)
         {
-            for (std::size_t i = 1; i < points.size(); ++i)
-                if (check(points[i - 1], points[i]) != Continuity::Continuous)
-                    return false;
-            return true;
+            return continuation_.verifyChain(points);
         }
 
     private:
-        bool at(double t, Vec &q)
+        benchmarks::Continuation::Function evaluator()
         {
-            q.resize(a_.size());
-            space_->interpolate(a_, b_, t, q);
-            return solver_.solve(q) == constraints::SolverStatus::Success;
+            return [this](const Eigen::Ref<const Vec> &q, Eigen::Ref<Vec> value, Eigen::Ref<Mat> jacobian) {
+                set_.error(q, workspace_, value, &jacobian);
+            };
         }
-        Continuity refine(double tl, double tr, const Vec &ql, const Vec &qr, int depth)
+        static benchmarks::ContinuationSettings settings(double step)
         {
-            if (space_->distance(ql, qr) <= gap_)
-                return Continuity::Continuous;
-            if (depth >= 40)
-                return Continuity::Jump;
-            const double tm = 0.5 * (tl + tr);
-            Vec qm;
-            if (!at(tm, qm))
-                return Continuity::Failed;
-            const Continuity c = refine(tl, tm, ql, qm, depth + 1);
-            return c != Continuity::Continuous ? c : refine(tm, tr, qm, qr, depth + 1);
+            benchmarks::ContinuationSettings s;
+            s.step = step;
+            s.maxGap = 5.0 * step;
+            return s;
         }
 
         std::shared_ptr<const model::ConfigurationSpace> space_;
-        constraints::NewtonRaphsonSolver solver_;
-        Vec a_, b_;
-        const double step_{0.005}, gap_{0.05};
+        constraints::ConstraintSet set_;
+        constraints::FunctionWorkspace workspace_;
+        benchmarks::Continuation continuation_;
     };
 
     /** What one method did on one set of segments. */
     struct Outcome
     {
-        std::vector<double> times;     // the best pass: one per projection (segment × run), seconds
-        std::vector<double> allTimes;  // every pass
+        std::vector<double> times;  // every projection of every pass (segment × run × pass), seconds
         double ipSum{0.0};
         std::size_t results{0}, successes{0};
         double dMin{std::numeric_limits<double>::infinity()}, dSum{0.0}, dMax{0.0};
         std::size_t dCount{0};
         std::vector<char> success;  // per segment (last run; every run gives the same answer)
-        std::size_t verified{0};    // successful segments whose path passes the oracle
+        std::size_t verified{0};    // successful segments whose chain passes the reference (every piece traces)
         bool consistent{true};
 
         double tAvg() const
@@ -235,9 +217,9 @@ namespace
         }
         double tMedian() const
         {
-            if (allTimes.empty())
+            if (times.empty())
                 return 0.0;
-            std::vector<double> t = allTimes;
+            std::vector<double> t = times;
             std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
             return t[t.size() / 2];
         }
@@ -280,19 +262,16 @@ namespace
         }
     };
 
-    int gPasses = 3;  // timing passes (--passes); t_avg is the lowest pass average
+    int gPasses = 3;  // timing passes (--passes); t_avg is the average over all of them
 
     Outcome run(projection::PathProjector &projector, const std::vector<Segment> &segments, int runs,
-                ContinuityOracle &oracle)
+                Reference &reference)
     {
         Outcome o;
         projection::PathProjection result;
         const auto &space = projector.space();
-        std::vector<double> pass;
-        double best = std::numeric_limits<double>::infinity();
         for (int p = 0; p < gPasses; ++p)
         {
-            pass.clear();
             for (std::size_t k = 0; k < segments.size(); ++k)
             {
                 const Segment &s = segments[k];
@@ -301,7 +280,7 @@ namespace
                 {
                     const auto t0 = Clock::now();
                     const bool ok = projector.project(s.q0, s.qe, result);
-                    pass.push_back(seconds(t0));
+                    o.times.push_back(seconds(t0));
                     if ((r > 0 && ok != last) || (p > 0 && ok != static_cast<bool>(o.success[k])))
                         o.consistent = false;
                     last = ok;
@@ -323,18 +302,8 @@ namespace
                 if (p > 0)
                     continue;
                 o.success.push_back(last);
-                if (last && oracle.verify(result.points))
+                if (last && reference.verify(result.points))
                     ++o.verified;
-            }
-            o.allTimes.insert(o.allTimes.end(), pass.begin(), pass.end());
-            double mean = 0.0;
-            for (double t : pass)
-                mean += t;
-            mean /= std::max<std::size_t>(1, pass.size());
-            if (mean < best)
-            {
-                best = mean;
-                o.times = pass;
             }
         }
         return o;
@@ -402,10 +371,10 @@ namespace
                    const constraints::ConstraintSet &set, double K, const std::vector<Segment> &segments, int runs,
                    Outcome (&out)[kMethodCount])
     {
-        ContinuityOracle oracle(space, set);
+        Reference reference(space, set, 1e-3);
         auto p = projectors(space, set, K);
         for (int m = 0; m < kMethodCount; ++m)
-            out[m] = run(*p[m], segments, runs, oracle);
+            out[m] = run(*p[m], segments, runs, reference);
         printTable(title + ", " + std::to_string(segments.size()) + " segments x " + std::to_string(runs) + " runs",
                    out, 1e6, "us", 1e3, "mm", nullptr);
     }
@@ -517,6 +486,10 @@ namespace
         segment.qe = trace.back();
         return true;
     }
+
+    /** (B): pairs at most this far apart (rad), so that their straight segment stays near the
+        constraint curve for a dense continuation to follow it. */
+    constexpr double kMaxPairChord = 3.0;
 
     double averageChord(const model::ConfigurationSpace &space, const std::vector<Segment> &segments)
     {
@@ -635,7 +608,7 @@ int main(int argc, char **argv)
     ompl::RNG rng(seed);
     auto p = projectors(u.space, u.welding, K);
     auto p40 = projectors(u.space, u.welding, K, 40.0);
-    ContinuityOracle oracle(u.space, u.welding);
+    Reference reference(u.space, u.welding, 5e-3);
     std::cout << "\nUR5 welding line: K = " << K << " (Appendix A), seed " << seed << "\n";
 
     const std::vector<char> all;  // empty: count every segment
@@ -651,28 +624,26 @@ int main(int argc, char **argv)
     }
     std::size_t tracedStraight = 0;
     for (const auto &s : traced)
-        tracedStraight += oracle.check(s.q0, s.qe) == Continuity::Continuous;
+        tracedStraight += reference.trace(s.q0, s.qe) == benchmarks::Continuation::Outcome::Reached;
     const double tracedSeconds = seconds(t0);
     Outcome A[kMethodCount], A40[2];
     for (int m = 0; m < kMethodCount; ++m)
-        A[m] = run(*p[m], traced, runs, oracle);
+        A[m] = run(*p[m], traced, runs, reference);
     for (int m = 1; m <= 2; ++m)
-        A40[m - 1] = run(*p40[m], traced, runs, oracle);
+        A40[m - 1] = run(*p40[m], traced, runs, reference);
     printTable("(A) UR5, " + std::to_string(traced.size()) +
                    " segments across the elbow branches with a traced continuous path (chord " +
                    fmt(averageChord(*u.space, traced)) + " rad on average) x " + std::to_string(runs) + " runs",
                A, 1e3, "ms", 1.0, "rad", &all);
-    std::cout << "fine pointwise projection of the straight segment continuous on " << tracedStraight << " / "
+    std::cout << "dense continuation of the straight segment reaches its end on " << tracedStraight << " / "
               << traced.size() << " (generation " << fmt(tracedSeconds) << " s)\n";
 
-    // (B) random pairs across the elbow branches, kept when feasible.
+    // (B) random pairs across the elbow branches, kept when the dense continuation of their straight
+    // segment reaches the goal (a continuous constrained path exists; no projector is involved).
     t0 = Clock::now();
     std::vector<Segment> pairs;
-    std::vector<char> independent;  // feasible by the straight-segment check alone (no projector involved)
-    std::size_t candidates = 0, straightContinuous = 0, straightJump = 0, straightFailed = 0, byMethod = 0,
-                unverified = 0;
+    std::size_t candidates = 0, reached = 0, elsewhere = 0, failed = 0;
     {
-        projection::PathProjection result;
         std::vector<Vec> pool;
         Vec q;
         while (pairs.size() < wantedPairs && candidates < 30 * wantedPairs)
@@ -680,7 +651,8 @@ int main(int argc, char **argv)
             if (!randomOnLine(u, solver, rng, q))
                 continue;
             auto partner = std::find_if(pool.begin(), pool.end(), [&](const Vec &o) {
-                return (o[u.elbow] > 0.0) != (q[u.elbow] > 0.0) && std::abs(o[u.wrist2] - q[u.wrist2]) < 0.1;
+                return (o[u.elbow] > 0.0) != (q[u.elbow] > 0.0) && std::abs(o[u.wrist2] - q[u.wrist2]) < 0.1 &&
+                       u.space->distance(o, q) <= kMaxPairChord;
             });
             if (partner == pool.end())
             {
@@ -688,49 +660,28 @@ int main(int argc, char **argv)
                 continue;
             }
             ++candidates;
-            const Continuity straight = oracle.check(*partner, q);
-            straightContinuous += straight == Continuity::Continuous;
-            straightJump += straight == Continuity::Jump;
-            straightFailed += straight == Continuity::Failed;
-            bool feasible = straight == Continuity::Continuous;
-            for (int m = 1; m < kMethodCount && !feasible; ++m)
-                if (p[m]->project(*partner, q, result))
-                {
-                    if (oracle.verify(result.points))
-                    {
-                        feasible = true;
-                        ++byMethod;
-                    }
-                    else
-                        ++unverified;
-                }
-            if (feasible)
-            {
+            const auto outcome = reference.trace(*partner, q);
+            reached += outcome == benchmarks::Continuation::Outcome::Reached;
+            elsewhere += outcome == benchmarks::Continuation::Outcome::Elsewhere;
+            failed += outcome == benchmarks::Continuation::Outcome::Failed;
+            if (outcome == benchmarks::Continuation::Outcome::Reached)
                 pairs.push_back({*partner, q});
-                independent.push_back(straight == Continuity::Continuous);
-            }
             pool.erase(partner);
         }
     }
     const double pairsSeconds = seconds(t0);
     Outcome B[kMethodCount], B40[2];
     for (int m = 0; m < kMethodCount; ++m)
-        B[m] = run(*p[m], pairs, runs, oracle);
+        B[m] = run(*p[m], pairs, runs, reference);
     for (int m = 1; m <= 2; ++m)
-        B40[m - 1] = run(*p40[m], pairs, runs, oracle);
-    printTable("(B) UR5, " + std::to_string(pairs.size()) + " feasible random pairs across the elbow (of " +
-                   std::to_string(candidates) + " candidates; chord " + fmt(averageChord(*u.space, pairs)) +
+        B40[m - 1] = run(*p40[m], pairs, runs, reference);
+    printTable("(B) UR5, random pairs across the elbow: " + std::to_string(pairs.size()) + " feasible of " +
+                   std::to_string(candidates) + " candidates (chord " + fmt(averageChord(*u.space, pairs)) +
                    " rad on average) x " + std::to_string(runs) + " runs",
-               B, 1e3, "ms", 1.0, "rad", &independent);
-    std::cout << "candidates: straight projection continuous " << straightContinuous << ", jump " << straightJump
-              << ", projection failure " << straightFailed << "; kept because a method's path was verified "
-              << byMethod << "; unverified method successes rejected " << unverified << " (generation "
-              << fmt(pairsSeconds) << " s)\n"
-              << "false negative above: on the " << straightContinuous
-              << " pairs whose straight projection is continuous; on all " << pairs.size() << " kept pairs:";
-    for (int m = 1; m < kMethodCount; ++m)
-        std::cout << " " << label(kMethods[m]) << " " << fmt(B[m].falseNegative(all));
-    std::cout << "\n";
+               B, 1e3, "ms", 1.0, "rad", &all);
+    std::cout << "candidates: continuation of the straight segment reached the goal " << reached
+              << ", ended elsewhere (another branch) " << elsewhere << ", could not be continued " << failed
+              << " (generation " << fmt(pairsSeconds) << " s); false negative = refusal of a feasible pair\n";
 
     // (C) wrist flips: no continuous path.
     std::vector<Segment> flips;
@@ -743,7 +694,7 @@ int main(int argc, char **argv)
     }
     Outcome C[kMethodCount];
     for (int m = 0; m < kMethodCount; ++m)
-        C[m] = run(*p[m], flips, runs, oracle);
+        C[m] = run(*p[m], flips, runs, reference);
     printTable("(C) UR5, " + std::to_string(flips.size()) + " wrist-flip pairs (no continuous path) x " +
                    std::to_string(runs) + " runs",
                C, 1e3, "ms", 1.0, "rad", nullptr);
@@ -755,8 +706,8 @@ int main(int argc, char **argv)
         std::cout << "  " << std::left << std::setw(12) << label(kMethods[m]) << "(A) N_max 20: "
                   << fmt(A[m].falseNegative(all)) << " (" << fmt(1e3 * A[m].tAvg()) << ")  N_max 40: "
                   << fmt(A40[m - 1].falseNegative(all)) << " (" << fmt(1e3 * A40[m - 1].tAvg())
-                  << ")   (B) N_max 20: " << fmt(B[m].falseNegative(independent)) << " (" << fmt(1e3 * B[m].tAvg())
-                  << ")  N_max 40: " << fmt(B40[m - 1].falseNegative(independent)) << " (" << fmt(1e3 * B40[m - 1].tAvg())
+                  << ")   (B) N_max 20: " << fmt(B[m].falseNegative(all)) << " (" << fmt(1e3 * B[m].tAvg())
+                  << ")  N_max 40: " << fmt(B40[m - 1].falseNegative(all)) << " (" << fmt(1e3 * B40[m - 1].tAvg())
                   << ")\n";
 
     for (int m = 0; m < kMethodCount; ++m)
@@ -777,16 +728,16 @@ int main(int argc, char **argv)
         json << "\"ur5_random_" << k << "_ms\": " << 1e3 * B[m].tAvg() << ", \"ur5_random_" << k
              << "_false_positives\": " << B[m].falsePositives();
         if (kMethods[m] != ProjectorType::Pointwise)
-            json << ", \"ur5_random_" << k << "_false_negative\": " << B[m].falseNegative(independent)
-                 << ", \"ur5_random_" << k << "_false_negative_all_kept\": " << B[m].falseNegative(all);
+            json << ", \"ur5_random_" << k << "_false_refusals\": " << B[m].falseNegative(all);
         json << ", ";
     }
-    json << "\"ur5_random_segments\": " << pairs.size() << ", \"ur5_random_straight_continuous\": " << straightContinuous
-         << ", ";
+    json << "\"ur5_random_segments\": " << pairs.size() << ", \"ur5_random_candidates\": " << candidates
+         << ", \"ur5_random_continuation_elsewhere\": " << elsewhere << ", \"ur5_random_continuation_failed\": " << failed
+         << ", \"ur5_straight_continuation_reached\": " << tracedStraight << ", ";
     for (int m = 1; m <= 2; ++m)
         json << "\"ur5_" << key(kMethods[m]) << "_nmax40_false_negative\": " << A40[m - 1].falseNegative(all)
              << ", \"ur5_random_" << key(kMethods[m]) << "_nmax40_false_negative\": "
-             << B40[m - 1].falseNegative(independent)
+             << B40[m - 1].falseNegative(all)
              << ", ";
     for (int m = 0; m < kMethodCount; ++m)
         json << "\"ur5_flip_" << key(kMethods[m]) << "_refused\": " << 1.0 - C[m].successRate() << ", ";

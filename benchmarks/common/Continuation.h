@@ -17,18 +17,20 @@
  * than x — halving the step halves the motion; across a jump it does not); below minStep the
  * continuation fails there: the
  * projection of this segment has no continuous branch from a (a fold, a singularity, the end of
- * the branch inside the bounds).
+ * the branch inside the bounds), and so does a trace that runs out of its budget of corrections
+ * (near a singularity the steps shrink toward minStep).
  *
  * It uses nothing of ompl_manip's solvers or projectors: F and J come from a user callback,
- * the linear algebra is Eigen's SelfAdjointEigenSolver (of J Jᵀ for σ, of the symmetric KKT
- * matrix for the Newton step; not a JacobiSVD, whose instantiation collides with the one inside
- * Debian's libompl), and the step rule is its own. Euclidean coordinates only
+ * the linear algebra is Eigen's SelfAdjointEigenSolver (eigenvalues of J Jᵀ, for σ) and LLT (not a
+ * JacobiSVD, whose instantiation collides with the one inside Debian's libompl), and the step rule
+ * is its own. Euclidean coordinates only
  * (R^n; every problem of the benchmarks is).
  */
 #ifndef OMPL_MANIP_BENCHMARKS_CONTINUATION_
 #define OMPL_MANIP_BENCHMARKS_CONTINUATION_
 
 #include <Eigen/Core>
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -46,11 +48,17 @@ namespace ompl_manip
             double step{2e-3};            ///< longest chord step between traced points
             double minStep{1e-7};         ///< give up below this chord step
             double residual{1e-9};        ///< ‖F(r)‖ at a traced point
-            double stationarity{1e-8};    ///< ‖r − x + Jᵀμ‖ at a traced point (relative to ‖r − x‖ if above 1)
+            double stationarity{1e-7};    ///< ‖r − x + Jᵀμ‖ at a traced point (relative to ‖r − x‖ if above 1)
             unsigned int iterations{30};  ///< Newton iterations of the correction at one t
             double sigmaMin{1e-6};        ///< smallest singular value of J kept as non-singular
             double maxGap{1e-2};          ///< ‖Δr‖ ≤ maxGap between traced points, else the step is refused
             double endTolerance{1e-3};    ///< "ends at b": ‖r(1) − b‖ ≤ this
+            /** At most corrections + correctionsPerStep × (chord length / step) corrections per trace
+                (a budget: where the traced point moves much faster than x(t), near a singularity, the
+                steps shrink toward minStep and a trace could otherwise take minutes); running out of
+                it counts as Failed. */
+            unsigned long corrections{2000};
+            double correctionsPerStep{20.0};
         };
 
         class Continuation
@@ -97,8 +105,17 @@ namespace ompl_manip
                 double t = 0.0;
                 double dt = length > 0.0 ? std::min(1.0, settings_.step / length) : 1.0;
                 Eigen::VectorXd x(n_), candidate(n_);
+                unsigned long corrections = 0;
+                const double budget =
+                    static_cast<double>(settings_.corrections) + settings_.correctionsPerStep * length / settings_.step;
                 while (t < 1.0)
                 {
+                    if (static_cast<double>(++corrections) > budget)
+                    {
+                        if (last != nullptr)
+                            *last = r;
+                        return Outcome::Failed;
+                    }
                     const double tn = std::min(1.0, t + dt);
                     x = a + tn * (b - a);
                     candidate = r;
@@ -150,23 +167,23 @@ namespace ompl_manip
                 {
                     if (!r.allFinite())
                         return false;
-                    if (((r - lower_).array() < 0.0).any() || ((upper_ - r).array() < 0.0).any())
+                    // Outside the bounds (beyond a rounding slack: a point of the set may lie on a bound).
+                    if (((r - lower_).array() < -1e-9).any() || ((upper_ - r).array() < -1e-9).any())
                         return false;
                     f_(r, e_, J_);
                     if (!e_.allFinite() || !J_.allFinite())
                         return false;
                     // σ_min² = the smallest eigenvalue of J Jᵀ.
                     gram_.noalias() = J_ * J_.transpose();
-                    eigen_.compute(gram_);
-                    const Eigen::VectorXd &l = eigen_.eigenvalues();  // increasing
-                    if (!(l[0] > settings_.sigmaMin * settings_.sigmaMin))
+                    eigen_.compute(gram_, Eigen::EigenvaluesOnly);
+                    if (!(eigen_.eigenvalues()[0] > settings_.sigmaMin * settings_.sigmaMin))
                         return false;
                     const Eigen::VectorXd d = r - x;
                     if (first)
                     {
                         // Least-squares multipliers: r − x + Jᵀμ as small as possible.
-                        const Eigen::MatrixXd &Q = eigen_.eigenvectors();
-                        mu_ = -(Q * (l.cwiseInverse().asDiagonal() * (Q.transpose() * (J_ * d))));
+                        llt_.compute(gram_);
+                        mu_ = -llt_.solve(J_ * d);
                         first = false;
                     }
                     g_.resize(n + m);
@@ -175,28 +192,44 @@ namespace ompl_manip
                     if (e_.norm() <= settings_.residual &&
                         g_.head(n).norm() <= settings_.stationarity * std::max(1.0, d.norm()))
                         return true;
-                    // KKT matrix [[I + ∂(Jᵀμ)/∂r, Jᵀ], [J, 0]], the Hessian part by central differences.
-                    K_.setZero(n + m, n + m);
-                    const double h = 1e-6;
-                    for (Eigen::Index c = 0; c < n; ++c)
+                    // Newton step on [[W, Jᵀ], [J, 0]] [Δr; Δμ] = −[g₁; g₂], W = I + ∂(Jᵀμ)/∂r. The first
+                    // two iterations take W = I (close to the set μ is small, and Gauss-Newton converges
+                    // about as fast for a fraction of the cost); the third computes the Hessian part by
+                    // central differences of J and the following ones reuse it. Solved through the Schur
+                    // complement S = J W⁻¹ Jᵀ; W not positive definite means that x(t) is beyond the
+                    // centre of curvature: r is no longer a nearest point, the continuation stops.
+                    W_.setIdentity(n, n);
+                    if (k == 2)
                     {
-                        probe_ = r;
-                        probe_[c] += h;
-                        f_(probe_, eProbe_, Jplus_);
-                        probe_[c] -= 2.0 * h;
-                        f_(probe_, eProbe_, Jminus_);
-                        K_.block(0, c, n, 1) = (Jplus_ - Jminus_).transpose() * mu_ / (2.0 * h);
+                        const double h = 1e-6;
+                        hessian_.resize(n, n);
+                        for (Eigen::Index c = 0; c < n; ++c)
+                        {
+                            probe_ = r;
+                            probe_[c] += h;
+                            f_(probe_, eProbe_, Jplus_);
+                            probe_[c] -= 2.0 * h;
+                            f_(probe_, eProbe_, Jminus_);
+                            hessian_.col(c) = (Jplus_ - Jminus_).transpose() * mu_ / (2.0 * h);
+                        }
+                        hessian_ = (0.5 * (hessian_ + hessian_.transpose())).eval();
                     }
-                    K_.topLeftCorner(n, n) = 0.5 * (K_.topLeftCorner(n, n) + K_.topLeftCorner(n, n).transpose()).eval();
-                    K_.topLeftCorner(n, n).diagonal().array() += 1.0;
-                    K_.topRightCorner(n, m) = J_.transpose();
-                    K_.bottomLeftCorner(m, n) = J_;
-                    kkt_.compute(K_);
-                    const Eigen::VectorXd &w = kkt_.eigenvalues();
-                    if (!(w.cwiseAbs().minCoeff() > 1e-12 * std::max(1.0, w.cwiseAbs().maxCoeff())))
-                        return false;  // the nearest-point map is singular here (a focal point)
-                    const Eigen::MatrixXd &V = kkt_.eigenvectors();
-                    step_ = -(V * (w.cwiseInverse().asDiagonal() * (V.transpose() * g_)));
+                    if (k >= 2)
+                        W_ += hessian_;
+                    lltW_.compute(W_);
+                    if (lltW_.info() != Eigen::Success)
+                        return false;
+                    WinvJt_ = lltW_.solve(J_.transpose());
+                    S_.noalias() = J_ * WinvJt_;
+                    llt_.compute(S_);
+                    if (llt_.info() != Eigen::Success)
+                        return false;
+                    const Eigen::VectorXd Winvg = lltW_.solve(g_.head(n));
+                    step_.resize(n + m);
+                    step_.tail(m) = llt_.solve(g_.tail(m) - J_ * Winvg);
+                    step_.head(n) = -(Winvg + WinvJt_ * step_.tail(m));
+                    if (!step_.allFinite())
+                        return false;
                     r += step_.head(n);
                     mu_ += step_.tail(m);
                 }
@@ -207,8 +240,9 @@ namespace ompl_manip
             Function f_;
             ContinuationSettings settings_;
             Eigen::VectorXd e_, eProbe_, mu_, g_, step_, probe_;
-            Eigen::MatrixXd J_, Jplus_, Jminus_, gram_, K_;
-            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_, kkt_;
+            Eigen::MatrixXd J_, Jplus_, Jminus_, gram_, hessian_, W_, WinvJt_, S_;
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen_;
+            Eigen::LLT<Eigen::MatrixXd> llt_, lltW_;
             Eigen::VectorXd lower_, upper_;
         };
     }  // namespace benchmarks

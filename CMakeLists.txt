@@ -12,7 +12,7 @@ endif()
 option(OMPL_MANIP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(OMPL_MANIP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(OMPL_MANIP_BUILD_DEMOS "Build the demo programs" ON)
-option(OMPL_MANIP_KEEP_ASSERTS "Keep assert() active in Release builds" ON)
+option(OMPL_MANIP_KEEP_ASSERTS "Keep assert() active in Release builds (the library, tests, demos, ompl-manip; never the benchmarks)" ON)
 option(OMPL_MANIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -71,18 +71,39 @@ set(OMPL_MANIP_SOURCES
   src/tools/Scenario.cpp
   src/tools/BenchmarkRunner.cpp
 )
-add_library(ompl_manip SHARED ${OMPL_MANIP_SOURCES})
-target_include_directories(ompl_manip PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>
-  ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(ompl_manip PUBLIC
-  ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${urdfdom_LIBRARIES}
-  PRIVATE assimp::assimp tinyxml2::tinyxml2 yaml-cpp Boost::filesystem)
+function(ompl_manip_add_library NAME)
+  add_library(${NAME} SHARED ${OMPL_MANIP_SOURCES})
+  target_include_directories(${NAME} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>
+    ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(${NAME} PUBLIC
+    ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${urdfdom_LIBRARIES}
+    PRIVATE assimp::assimp tinyxml2::tinyxml2 yaml-cpp Boost::filesystem)
+endfunction()
+ompl_manip_add_library(ompl_manip)
+
+# Benchmarks measure the code without assert() and without Eigen's own checks (eigen_assert, on
+# unless NDEBUG): DESIGN.md, "Benchmarks are built optimized without assertions (NDEBUG); tests keep
+# them". OMPL_MANIP_KEEP_ASSERTS (on by default) takes -DNDEBUG out of the Release flags for
+# everything above, so the benchmarks get their own copy of the library, compiled and consumed
+# with NDEBUG (ompl_manip_ndebug: a PUBLIC definition, so every benchmark source sees it too).
+# Without kept assertions an optimized build already has NDEBUG and the copy is the library itself.
+if(NOT OMPL_MANIP_KEEP_ASSERTS AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo|MinSizeRel)$")
+  add_library(ompl_manip_ndebug ALIAS ompl_manip)
+elseif(OMPL_MANIP_BUILD_BENCHMARKS)
+  ompl_manip_add_library(ompl_manip_ndebug)
+  target_compile_definitions(ompl_manip_ndebug PUBLIC NDEBUG)
+endif()
 
 # The command-line program: plan, benchmark and draw the graphs of a scenario file.
 add_executable(ompl-manip src/tools/ompl_manip_main.cpp)
 target_link_libraries(ompl-manip PRIVATE ompl_manip yaml-cpp)
+# The same program without assertions, for `ompl-manip benchmark` runs (./run bench): a benchmark.
+if(OMPL_MANIP_BUILD_BENCHMARKS)
+  add_executable(ompl-manip-ndebug src/tools/ompl_manip_main.cpp)
+  target_link_libraries(ompl-manip-ndebug PRIVATE ompl_manip_ndebug yaml-cpp)
+endif()
 
 # The benchmark runner finds benchmarks/scripts/plot_benchmark.py in the source tree.
 set_property(SOURCE src/tools/BenchmarkRunner.cpp APPEND PROPERTY

@@ -1,15 +1,16 @@
-add_executable(bench_kinematics bench_kinematics.cpp)
-target_link_libraries(bench_kinematics ompl_manip_demo_scenes)
+# Benchmark programs: optimized and without assertions (NDEBUG), on the library's NDEBUG copy
+# (top-level CMakeLists.txt, ompl_manip_ndebug); common/NoAssertions.h stops the build of a
+# benchmark compiled with assertions.
+function(ompl_manip_add_benchmark NAME)
+  add_executable(${NAME} ${ARGN})
+  target_link_libraries(${NAME} ompl_manip_demo_scenes_ndebug)
+  target_compile_definitions(${NAME} PRIVATE NDEBUG)
+  target_compile_options(${NAME} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/common/NoAssertions.h)
+endfunction()
 
-add_executable(bench_projection bench_projection.cpp)
-target_link_libraries(bench_projection ompl_manip_demo_scenes)
-
-add_executable(bench_constrained_planning bench_constrained_planning.cpp problems/ConstrainedProblems.cpp
+ompl_manip_add_benchmark(bench_kinematics bench_kinematics.cpp)
+ompl_manip_add_benchmark(bench_projection bench_projection.cpp)
+ompl_manip_add_benchmark(bench_constrained_planning bench_constrained_planning.cpp problems/ConstrainedProblems.cpp
   problems/ChainMazeProblems.cpp)
-target_link_libraries(bench_constrained_planning ompl_manip_demo_scenes)
-
-add_executable(bench_path_projection bench_path_projection.cpp)
-target_link_libraries(bench_path_projection ompl_manip_demo_scenes)
-
-add_executable(bench_mrrt bench_mrrt.cpp)
-target_link_libraries(bench_mrrt ompl_manip_demo_scenes)
+ompl_manip_add_benchmark(bench_path_projection bench_path_projection.cpp)
+ompl_manip_add_benchmark(bench_mrrt bench_mrrt.cpp)

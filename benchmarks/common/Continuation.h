@@ -52,7 +52,9 @@ namespace ompl_manip
             unsigned int iterations{30};  ///< Newton iterations of the correction at one t
             double sigmaMin{1e-6};        ///< smallest singular value of J kept as non-singular
             double maxGap{1e-2};          ///< ‖Δr‖ ≤ maxGap between traced points, else the step is refused
-            double endTolerance{1e-3};    ///< "ends at b": ‖r(1) − b‖ ≤ this
+            /** "Ends at b": r(1) is within this of b's own nearest point on the set (b satisfies the
+                constraints only within the solver's tolerance ε, so it may be ε / σ off the set). */
+            double endTolerance{1e-3};
             /** At most corrections + correctionsPerStep × (chord length / step) corrections per trace
                 (a budget: where the traced point moves much faster than x(t), near a singularity, the
                 steps shrink toward minStep and a trace could otherwise take minutes); running out of
@@ -137,7 +139,11 @@ namespace ompl_manip
                 }
                 if (last != nullptr)
                     *last = r;
-                return (r - end).norm() <= settings_.endTolerance ? Outcome::Reached : Outcome::Elsewhere;
+                // Compare with the nearest point of the set to `end`, found from `end` itself.
+                Eigen::VectorXd endOnSet = end;
+                if (!correct(end, endOnSet))
+                    endOnSet = end;
+                return (r - endOnSet).norm() <= settings_.endTolerance ? Outcome::Reached : Outcome::Elsewhere;
             }
 
             /** \brief trace(a, b, b): whether the branch of a reaches b along the segment. */

@@ -361,7 +361,7 @@ TEST_P(EveryProjector, InterpolateOnTheChainMovesTowardTheTargetOrStays)
 TEST(HangRegression, ProgressiveDoesNotRepeatInterpolationPoints)
 {
     // On the stall pair, Progressive appended hundreds of interpolation points that do not move
-    // (steps shrinking by ×0.84 each, below 1e-9 rad after ~120 of them) until its N_max budget ran
+    // (steps shrinking by ×0.84 each: 469 of its 566 IPs moved less than 1e-9 rad) until its N_max budget ran
     // out: an IP that does not move is no progress, and the projection should be refused there
     // rather than padded.
     auto constraint = chainConstraint();

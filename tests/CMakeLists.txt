@@ -55,6 +55,8 @@ target_link_libraries(test_state_space PRIVATE ompl_manip_demo_scenes)
 # constraints layer
 ompl_manip_add_test(test_functions test_functions.cpp)
 target_link_libraries(test_functions PRIVATE ompl_manip_demo_scenes)
+ompl_manip_add_test(test_segment_lipschitz test_segment_lipschitz.cpp)
+target_link_libraries(test_segment_lipschitz PRIVATE ompl_manip_demo_scenes)
 ompl_manip_add_test(test_solver test_solver.cpp)
 target_link_libraries(test_solver PRIVATE ompl_manip_demo_scenes)
 ompl_manip_add_test(test_ompl_constraint test_ompl_constraint.cpp)

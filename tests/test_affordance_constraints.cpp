@@ -893,6 +893,85 @@ TEST(PlacementFunction, SupportOnADrawer)
     }
 }
 
+TEST(PlacementLipschitz, SegmentConstantHoldsOnEachPiece)
+{
+    // A box near a tray, both free-floating and turned anyhow (‖ω‖ < 2.5): along q ⊕ s v, as long
+    // as the piece (closest pair, region of Q) stays that of q, the change of the placement
+    // Jacobian never exceeds K s ‖v‖ with K = segmentLipschitzConstant(q, v) (Appendix A of the
+    // pair with the distances at q, composed with J_l⁻¹(ω)); a piece change is reported by piece().
+    DeviceBuilder builder;
+    const RootJoint free = RootJoint::floating(V3::Constant(-3.0), V3::Constant(3.0));
+    builder.addUrdfModelFromString("tray", bodyUrdf("tray"), free);
+    builder.addUrdfModelFromString("box", bodyUrdf("box"), free);
+    const ContactPolygon tray = addContactPolygon(builder, "tray", square("top", "base_link", 0.05, -0.02, 0.01, 0.2, true));
+    const ContactPolygon bottom =
+        addContactPolygon(builder, "box", square("bottom", "base_link", 0.0, 0.0, -kHalf, kHalf, false));
+    const DeviceConstPtr device = builder.build();
+    const auto &space = device->configurationSpace();
+    for (auto output : {PlacementFunction::Output::Placement, PlacementFunction::Output::Parametrization})
+    {
+        PlacementFunction place("tray place", device, {bottom}, {tray}, output);
+        EXPECT_TRUE(place.lipschitzIsBound());
+        EXPECT_TRUE(place.isPiecewise());
+        std::vector<bool> mask;
+        place.velocityDependency(mask);
+        ompl::RNG rng(17);
+        FunctionWorkspace ws, measureWs;
+        int segments = 0, pieceChanges = 0, refused = 0;
+        double worst = 0.0;
+        Vec qs(space.nq());
+        for (int i = 0; i < 60; ++i)
+        {
+            const Transform T(Raxis(V3(rng.gaussian01(), rng.gaussian01(), rng.gaussian01()), rng.uniformReal(0.0, pi)),
+                              V3(rng.uniformReal(-1, 1), rng.uniformReal(-1, 1), rng.uniformReal(-1, 1)));
+            const V3 offset(rng.uniformReal(-0.05, 0.2), rng.uniformReal(-0.4, 0.4), rng.uniformReal(-0.4, 0.4));
+            const Eigen::Matrix3d turn = Raxis(V3(rng.gaussian01(), rng.gaussian01(), rng.gaussian01()),
+                                               rng.uniformReal(0.0, 2.5));
+            const Transform S = T * device->frames()[tray.frame].placement;
+            const Transform Mturned = S * Transform(turn, offset);
+            const Transform M(Mturned.R * Rz(pi), Mturned.p);
+            Vec q = space.neutral();
+            setBody(*device, q, "tray/base_link", T);
+            setBody(*device, q, "box/base_link", M * device->frames()[bottom.frame].placement.inverse());
+            const Mat J0 = jacobianAt(place, measureWs, q);
+            const int piece = place.piece(q, ws);
+            for (double length : {1e-3, 1e-2, 0.1, 0.5})
+            {
+                Vec v(space.nv());
+                for (int k = 0; k < space.nv(); ++k)
+                    v[k] = mask[static_cast<std::size_t>(k)] ? rng.gaussian01() : 0.0;
+                v *= length / v.norm();
+                const double K = place.segmentLipschitzConstant(q, v, ws);
+                ASSERT_GE(K, 0.0);
+                if (std::isinf(K))
+                {
+                    ++refused;
+                    continue;
+                }
+                ++segments;
+                for (int k = 1; k <= 24; ++k)
+                {
+                    const double t = k / 24.0;
+                    space.integrate(q, t * v, qs);
+                    if (place.piece(qs, ws) != piece)
+                    {
+                        ++pieceChanges;
+                        break;  // the constant holds on the piece of q only
+                    }
+                    const double change = (jacobianAt(place, measureWs, qs) - J0).norm() / (t * length);
+                    worst = std::max(worst, change / K);
+                    EXPECT_LE(change, K * (1 + 1e-9) + 1e-9) << "sample " << i << ", length " << length << ", s " << t;
+                }
+            }
+        }
+        std::printf("[ placement K ] %d segments, %d refused (cut locus), %d left their piece, max measured/K = %.3f\n",
+                    segments, refused, pieceChanges, worst);
+        EXPECT_GT(segments, 150);
+        EXPECT_GT(pieceChanges, 0);
+        EXPECT_GT(worst, 0.05);  // the measure measures something
+    }
+}
+
 TEST(PlacementJacobian, SupportOnAFloatingTray)
 {
     // The support itself turns and translates (a tray carried around): the linear rows include

@@ -517,7 +517,7 @@ TEST(GraphFactory, FactoryNeverChangesTheDevice)
         o.guidance = g;
         EXPECT_GT(factory.build(o)->stateCount(), 1u);
     }
-    factory.graspConstraints("ur5/gripper", "box/handle", true);
+    factory.graspConstraints("ur5/gripper", "box/handle");
     factory.placementConstraints("box", 0.002);
 
     EXPECT_EQ(factory.device().get(), address);

@@ -33,7 +33,6 @@ graph:
   placement_margin: 0.002
   collision_step: 0.02
   max_points_per_unit_length: 100
-  lipschitz: estimate
 start:
   joints:
     ur5/shoulder_pan_joint: -0.6

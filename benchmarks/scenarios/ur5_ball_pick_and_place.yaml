@@ -37,5 +37,3 @@ time_limit: 10
 runs: 20
 seed: 1
 output: results/ur5_ball_pick_and_place
-graph:
-  lipschitz: estimate

@@ -177,8 +177,7 @@ namespace ompl_manip
             return type == model::JointType::Floating || type == model::JointType::Planar;
         }
 
-        GraspConstraints GraphFactory::graspConstraints(const std::string &gripper, const std::string &handle,
-                                                        bool estimateLipschitz) const
+        GraspConstraints GraphFactory::graspConstraints(const std::string &gripper, const std::string &handle) const
         {
             const auto g = std::find_if(grippers_.begin(), grippers_.end(),
                                         [&](const GripperEntry &e) { return e.name == gripper; });
@@ -188,15 +187,8 @@ namespace ompl_manip
                                         [&](const HandleEntry &e) { return e.name == handle; });
             if (h == handles_.end())
                 throw std::invalid_argument("GraphFactory: unknown handle \"" + handle + "\"");
-            GraspConstraints gc = makeGraspConstraints(device_, gripper + " > " + handle, g->frame, h->frame, h->type,
-                                                       g->clearance + h->clearance);
-            if (!estimateLipschitz)
-                return gc;
-            const double bound = gc.grasp->function()->lipschitzConstant();
-            const double estimate =
-                constraints::estimateLipschitzConstant(*gc.grasp->function(), device_->configurationSpace(), 200);
             return makeGraspConstraints(device_, gripper + " > " + handle, g->frame, h->frame, h->type,
-                                        g->clearance + h->clearance, std::min(bound, estimate));
+                                        g->clearance + h->clearance);
         }
 
         PlacementConstraints GraphFactory::placementConstraints(const std::string &object, double margin) const
@@ -291,7 +283,7 @@ namespace ompl_manip
             for (std::size_t g = 0; g < nG; ++g)
                 for (std::size_t h = 0; h < nH; ++h)
                     if (allowed(grippers_[g].name, handles_[h].name))
-                        grasp[{g, h}] = graspConstraints(grippers_[g].name, handles_[h].name, options.estimateLipschitz);
+                        grasp[{g, h}] = graspConstraints(grippers_[g].name, handles_[h].name);
             auto pairName = [&](std::size_t g, std::size_t h) { return grippers_[g].name + " > " + handles_[h].name; };
 
             // Alg. 4.1: every allowed injective mapping, by increasing number of grasps.

@@ -41,10 +41,6 @@ namespace ompl_manip
             constexpr std::size_t kSlotScratch = 30;
             constexpr std::size_t kSlotLog = 31;
 
-            /* The heuristic factor on the Appendix-A bound that accounts for the derivative of
-               J_l⁻¹(ω) in dω = J_l⁻¹(ω) J_ang (see analyticLipschitzConstant). */
-            constexpr double kLogJacobianFactor = 2.0;
-
             /* Points of S's plane closer than this to S (in m) count as inside. */
             constexpr double kInsideTolerance = 1e-12;
 
@@ -81,6 +77,7 @@ namespace ompl_manip
                 Region region{Region::Inside};
                 Eigen::Vector2d closest{Eigen::Vector2d::Zero()};
                 Eigen::Vector2d edgeDirection{Eigen::Vector2d::Zero()};  ///< unit, Region::Edge only
+                int feature{-1};  ///< the edge (Region::Edge) or vertex (Region::Vertex) index
             };
 
             /* c = Q clamped to the convex polygon (either winding), and Q's region. */
@@ -121,6 +118,8 @@ namespace ompl_manip
                         best = d2;
                         out.region = region;
                         out.closest = c;
+                        out.feature = region == Region::Edge ? static_cast<int>(i)
+                                                              : static_cast<int>(t <= 0.0 ? i : (i + 1) % k);
                         if (region == Region::Edge)
                             out.edgeDirection = e / std::sqrt(l2);
                     }
@@ -320,6 +319,9 @@ namespace ompl_manip
             const std::string who = "PlacementFunction '" + name + "'";
             checkPolygons(objects_, *device_, who, "object", false);
             checkPolygons(supports_, *device_, who, "support", true);
+            for (const auto &m : objects_)
+                for (const auto &sp : supports_)
+                    pairChains_.push_back(framePairChain(sp.frame, m.frame));
         }
 
         void PlacementFunction::compute(const Eigen::Ref<const Eigen::VectorXd> &q,
@@ -425,18 +427,72 @@ namespace ompl_manip
             return contact;
         }
 
+        namespace
+        {
+            /* ‖J_ang‖_F of a relative transformation: a unit column per rotation, I₃ per free joint. */
+            double angularJacobianNorm(const constraints::DeviceFunction::FramePairChain &chain)
+            {
+                return std::sqrt(static_cast<double>(chain.nR + 3 * chain.nS));
+            }
+
+            /* The constant of one pair's rows [J_lin; J_l⁻¹(ω) J_ang] (the placement rows of a piece are
+               fixed projections of them): with K_T the transformation's constant, θ_m ≥ ‖ω‖ on the
+               segment and N = ‖J_ang‖_F (the same everywhere),
+               ‖Δ(J_l⁻¹ J_ang)‖ ≤ g(θ_m) K_T s‖v‖ + K_D(θ_m) ‖Δω‖ N, ‖Δω‖ ≤ g(θ_m) N s‖v‖. */
+            double composedBound(double KT, double N, double thetaMax)
+            {
+                if (!(thetaMax < M_PI))
+                    return std::numeric_limits<double>::infinity();
+                const double g = model::so3LeftJacobianInverseNormBound(thetaMax);
+                return g * KT + model::so3LeftJacobianInverseLipschitz(thetaMax) * g * N * N;
+            }
+        }  // namespace
+
         double PlacementFunction::analyticLipschitzConstant() const
         {
-            // Appendix A bounds the Hessian of the relative transformation of each pair; the value
-            // also goes through log (dω = J_l⁻¹(ω) J_ang, whose derivative adds terms of the order
-            // of ‖J_ang‖²) and through the piecewise-linear clamp (a projection in each region, so
-            // no more than the transformation's own bound). The factor 2 on the largest pair bound
-            // is a heuristic for the log term, not a proven bound.
+            // The box-wide constant of a piece: Appendix A of each pair, composed with the log for
+            // every θ < π (g(π) = π/2). At θ = π the log, hence the value, jumps: no constant holds
+            // across; the segment constant refuses segments that may reach it.
             double K = 0.0;
-            for (const auto &s : supports_)
-                for (const auto &m : objects_)
-                    K = std::max(K, frameLipschitzBound(s.frame, m.frame));
-            return kLogJacobianFactor * K;
+            for (const auto &c : pairChains_)
+                K = std::max(K, composedBound(c.boxBound, angularJacobianNorm(c), M_PI - 1e-12));
+            return K;
+        }
+
+        double PlacementFunction::analyticSegmentLipschitzConstant(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                                   const Eigen::Ref<const Eigen::VectorXd> &v,
+                                                                   constraints::FunctionWorkspace &ws) const
+        {
+            const model::DeviceData &data = ws.kinematics(*device_, q);
+            const PairState pair = closestPair(objects_, supports_, data);
+            const auto &chain = pairChains_[static_cast<std::size_t>(pair.object) * supports_.size() +
+                                            static_cast<std::size_t>(pair.support)];
+            const double KT = frameSegmentBound(chain, q, v, ws);
+            // The speed of the pair's own joints (the Jacobian of the piece depends on no other).
+            double speed2 = 0.0;
+            for (const auto &cj : chain.joints)
+            {
+                const auto &joint = device_->joints()[static_cast<std::size_t>(cj.joint)];
+                speed2 += v.segment(joint.iv, joint.nv).squaredNorm();
+            }
+            const double N = angularJacobianNorm(chain);
+            const double theta = relativeLog(data.framePoses[supports_[pair.support].frame],
+                                             data.framePoses[objects_[pair.object].frame])
+                                     .norm();
+            return composedBound(KT, N, theta + N * std::sqrt(speed2));
+        }
+
+        int PlacementFunction::piece(const Eigen::Ref<const Eigen::VectorXd> &q, constraints::FunctionWorkspace &ws) const
+        {
+            const PairState pair = closestPair(objects_, supports_, ws.kinematics(*device_, q));
+            const int pairIndex = pair.object * static_cast<int>(supports_.size()) + pair.support;
+            // Region and feature: Inside, edge i, vertex i.
+            int region = 0;
+            if (pair.clamp.region == Region::Edge)
+                region = 1 + 2 * pair.clamp.feature;
+            else if (pair.clamp.region == Region::Vertex)
+                region = 2 + 2 * pair.clamp.feature;
+            return pairIndex * 4096 + region;
         }
 
         PlacementConstraints makePlacementConstraints(const model::DeviceConstPtr &device, const std::string &name,

@@ -1,5 +1,10 @@
 #include "ompl_manip/constraints/Constraint.h"
 
+#include "ompl_manip/model/LieGroup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -105,6 +110,72 @@ namespace ompl_manip
             }
         }
 
+        double Constraint::errorLipschitzOnSegment(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                   const Eigen::Ref<const Eigen::VectorXd> &v, double speed,
+                                                   const Eigen::Ref<const Eigen::VectorXd> &rhs,
+                                                   FunctionWorkspace &ws) const
+        {
+            const double K = function_->segmentLipschitzConstant(q, v, ws);
+            if (!(K >= 0.0) || std::isinf(K) || function_->hasFlatError())
+                return K;
+            const auto &out = function_->outputSpace();
+            const int m = function_->outputDerivativeSize(), nv = function_->inputDerivativeSize();
+            Eigen::MatrixXd &value = ws.matrix(16, function_->outputSize(), 1);
+            Eigen::MatrixXd &diff = ws.matrix(17, m, 1);
+            Eigen::MatrixXd &Jf = ws.matrix(18, m, nv);
+            Eigen::Ref<Eigen::VectorXd> val(value.col(0));
+            Eigen::Ref<Eigen::MatrixXd> Jref(Jf);
+            function_->compute(q, ws, val, &Jref);
+            out.difference(rhs, val, diff.col(0));
+            const double inf = std::numeric_limits<double>::infinity();
+            double gMax = 1.0, extra = 0.0;
+            for (const auto &c : out.components())
+            {
+                int rv = -1, rows = 0;  // the rotation's velocity rows within the component
+                switch (c.type)
+                {
+                    case model::ComponentType::SO2:
+                        rv = c.iv, rows = 1;
+                        break;
+                    case model::ComponentType::Planar:
+                        rv = c.iv + 2, rows = 1;
+                        break;
+                    case model::ComponentType::SO3:
+                        rv = c.iv, rows = 3;
+                        break;
+                    case model::ComponentType::SE3:
+                        rv = c.iv + 3, rows = 3;
+                        break;
+                    default:
+                        break;
+                }
+                if (rv < 0)
+                    continue;
+                // A rotation none of whose rows the mask keeps (a ball's free orientation in its
+                // grasp) is not part of the error: neither its logarithm nor its cut locus matters.
+                bool kept = false;
+                for (int r : rows_)
+                    kept = kept || (r >= rv && r < rv + rows);
+                if (!kept)
+                    continue;
+                const double theta = diff.col(0).segment(rv, rows).norm();
+                const double normJ = Jf.middleRows(rv, rows).norm();
+                // sup of ‖J_c‖ on the segment: its value at q grown by K, or the function's own bound.
+                const double normMax = std::min(normJ + K * speed, function_->rotationJacobianNormBound());
+                const double thetaMax = theta + normMax * speed;
+                if (!(thetaMax < M_PI))
+                    return inf;  // the segment may cross the cut locus, where the error jumps
+                if (rows == 1)
+                    continue;  // SO(2): the log's derivative is 1
+                const double g = model::so3LeftJacobianInverseNormBound(thetaMax);
+                const double kd = model::so3LeftJacobianInverseLipschitz(thetaMax);
+                gMax = std::max(gMax, g);
+                const double term = kd * g * normMax * normJ;
+                extra += term * term;
+            }
+            return gMax * K + std::sqrt(extra);
+        }
+
         std::size_t ConstraintSet::add(ConstraintConstPtr constraint, unsigned int level)
         {
             if (!constraint)
@@ -119,7 +190,12 @@ namespace ompl_manip
                 levelRows_.resize(level + 1, 0);
             levelRows_[level] += constraint->size();
             totalRows_ += constraint->size();
-            entries_.push_back(Entry{constraint, level, constraint->defaultRightHandSide()});
+            std::vector<bool> mask;
+            f.velocityDependency(mask);
+            Eigen::VectorXd dependency = Eigen::VectorXd::Ones(nv_);
+            for (std::size_t k = 0; k < mask.size() && static_cast<int>(k) < nv_; ++k)
+                dependency[static_cast<Eigen::Index>(k)] = mask[k] ? 1.0 : 0.0;
+            entries_.push_back(Entry{constraint, level, constraint->defaultRightHandSide(), std::move(dependency)});
             return entries_.size() - 1;
         }
 
@@ -253,6 +329,54 @@ namespace ompl_manip
             for (const auto &entry : entries_)
                 if (!entry.constraint->function()->lipschitzIsBound())
                     return false;
+            return true;
+        }
+
+        bool ConstraintSet::lipschitzIsKnown() const
+        {
+            for (const auto &entry : entries_)
+                if (!(entry.constraint->function()->lipschitzConstant() >= 0.0))
+                    return false;
+            return true;
+        }
+
+        double ConstraintSet::jacobianChangeBound(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                  const Eigen::Ref<const Eigen::VectorXd> &v,
+                                                  FunctionWorkspace &workspace) const
+        {
+            double s = 0.0;
+            for (const auto &entry : entries_)
+            {
+                const double speed = v.cwiseProduct(entry.dependency).norm();
+                if (speed == 0.0)
+                    continue;  // the segment does not move what this constraint sees
+                const double K = entry.constraint->errorLipschitzOnSegment(q, v, speed, entry.rhs, workspace);
+                if (std::isnan(K) || K < 0.0)
+                    return -1.0;
+                if (std::isinf(K))
+                    return K;
+                s += (K * speed) * (K * speed);
+            }
+            return std::sqrt(s);
+        }
+
+        bool ConstraintSet::hasPiecewiseFunction() const
+        {
+            for (const auto &entry : entries_)
+                if (entry.constraint->function()->isPiecewise())
+                    return true;
+            return false;
+        }
+
+        bool ConstraintSet::samePieces(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                                       FunctionWorkspace &workspace) const
+        {
+            for (const auto &entry : entries_)
+            {
+                const auto &f = *entry.constraint->function();
+                if (f.isPiecewise() && f.piece(a, workspace) != f.piece(b, workspace))
+                    return false;
+            }
             return true;
         }
 

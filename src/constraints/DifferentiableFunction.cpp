@@ -49,7 +49,7 @@ namespace ompl_manip
             for (std::size_t i = 0; i < outputSpace_.components().size(); ++i)
             {
                 const auto type = outputSpace_.components()[i].type;
-                if (type != model::ComponentType::RealVector && type != model::ComponentType::SO2)
+                if (type != model::ComponentType::RealVector)
                     return false;
             }
             return true;

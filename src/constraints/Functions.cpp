@@ -1,6 +1,8 @@
 #include "ompl_manip/constraints/Functions.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -173,6 +175,204 @@ namespace ompl_manip
             return chainBound(*device_, joints, L);
         }
 
+        DeviceFunction::FramePairChain DeviceFunction::framePairChain(int frameA, int frameB) const
+        {
+            FramePairChain c;
+            c.frameB = frameB;
+            const Chain a = chainOf(*device_, frameA), b = chainOf(*device_, frameB);
+            for (int j : b.joints)
+                if (!a.joints.count(j))
+                    c.joints.push_back({j, false});
+            for (int j : a.joints)
+                if (!b.joints.count(j))
+                    c.joints.push_back({j, true});
+            for (const auto &j : c.joints)
+                switch (device_->joints()[j.joint].type)
+                {
+                    case model::JointType::Revolute:
+                    case model::JointType::Continuous:
+                        ++c.nR;
+                        break;
+                    case model::JointType::Prismatic:
+                        ++c.nT;
+                        break;
+                    case model::JointType::Planar:
+                        c.nT += 2;
+                        ++c.nR;
+                        break;
+                    case model::JointType::Floating:
+                        c.nT += 3;
+                        ++c.nS;
+                        break;
+                    default:
+                        break;
+                }
+            // The chain from a to b: a's side from a upwards (reversed, each joint's coordinates too),
+            // then b's side from the root down.
+            const auto sideOf = [&](int frame) {
+                std::vector<int> list;
+                if (frame >= 0)
+                    list = device_->links()[static_cast<std::size_t>(device_->frames()[static_cast<std::size_t>(frame)].link)]
+                               .supportJoints;
+                return list;
+            };
+            const std::vector<int> upA = sideOf(frameA), upB = sideOf(frameB);
+            const auto dofsOf = [&](int j) {
+                const auto &joint = device_->joints()[static_cast<std::size_t>(j)];
+                std::vector<FramePairChain::Dof> d;
+                switch (joint.type)
+                {
+                    case model::JointType::Revolute:
+                    case model::JointType::Continuous:
+                        d.push_back({joint.iv, true, joint.childLink});
+                        break;
+                    case model::JointType::Prismatic:
+                        d.push_back({joint.iv, false, joint.childLink});
+                        break;
+                    case model::JointType::Planar:
+                        d.push_back({joint.iv, false, joint.childLink});
+                        d.push_back({joint.iv + 1, false, joint.childLink});
+                        d.push_back({joint.iv + 2, true, joint.childLink});
+                        break;
+                    case model::JointType::Floating:
+                        for (int k = 0; k < 6; ++k)
+                            d.push_back({joint.iv + k, k >= 3, joint.childLink});
+                        break;
+                    default:
+                        break;
+                }
+                return d;
+            };
+            for (auto it = upA.rbegin(); it != upA.rend(); ++it)
+                if (std::find(upB.begin(), upB.end(), *it) == upB.end())
+                {
+                    const auto d = dofsOf(*it);
+                    c.dofs.insert(c.dofs.end(), d.rbegin(), d.rend());
+                }
+            for (int j : upB)
+                if (std::find(upA.begin(), upA.end(), j) == upA.end())
+                {
+                    const auto d = dofsOf(j);
+                    c.dofs.insert(c.dofs.end(), d.begin(), d.end());
+                }
+            c.boxBound = frameLipschitzBound(frameA, frameB);
+            return c;
+        }
+
+        double DeviceFunction::segmentDistanceBound(const FramePairChain &chain, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                    const Eigen::Ref<const Eigen::VectorXd> &v, FunctionWorkspace &ws) const
+        {
+            const model::DeviceData &data = ws.kinematics(*device_, q);
+            const Eigen::Vector3d &origin = data.framePoses[static_cast<std::size_t>(chain.frameB)].p;
+            double L = 0.0, rotationA = 0.0, rotationB = 0.0, translation = 0.0;
+            for (const auto &cj : chain.joints)
+            {
+                const auto &joint = device_->joints()[static_cast<std::size_t>(cj.joint)];
+                double rotation = 0.0;
+                switch (joint.type)
+                {
+                    case model::JointType::Revolute:
+                    case model::JointType::Continuous:
+                        rotation = std::abs(v[joint.iv]);
+                        break;
+                    case model::JointType::Prismatic:
+                        translation += std::abs(v[joint.iv]);
+                        continue;
+                    case model::JointType::Planar:
+                        translation += v.segment<2>(joint.iv).norm();
+                        rotation = std::abs(v[joint.iv + 2]);
+                        break;
+                    case model::JointType::Floating:
+                        translation += v.segment<3>(joint.iv).norm();
+                        rotation = v.segment<3>(joint.iv + 3).norm();
+                        break;
+                    default:
+                        continue;
+                }
+                // The rotation centre: the child link's origin (on the axis of a revolute joint, the
+                // moving point of a planar or free joint).
+                const auto &centre = data.linkPoses[static_cast<std::size_t>(joint.childLink)].p;
+                L = std::max(L, (centre - origin).norm());
+                (cj.sideA ? rotationA : rotationB) += rotation;
+            }
+            const double growth = rotationB + 2.0 * rotationA;
+            if (!std::isfinite(growth) || !std::isfinite(translation) || growth > 50.0)
+                return std::numeric_limits<double>::infinity();
+            return (L + translation) * std::exp(growth);
+        }
+
+        double DeviceFunction::frameSegmentBound(const FramePairChain &chain, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                 const Eigen::Ref<const Eigen::VectorXd> &v, FunctionWorkspace &ws) const
+        {
+            if (chain.nR == 0 && chain.nS == 0)
+                return chain.boxBound;  // translations only: the Jacobian is constant
+            const double L = segmentDistanceBound(chain, q, v, ws);
+            if (!std::isfinite(L))
+                return chain.boxBound;
+            const double appendix = std::min(appendixABound(chain.nR, chain.nT, chain.nS, L), chain.boxBound);
+            // The directional bound. How far the segment can move a centre relative to b's origin
+            // (the rate of Grönwall's bound, at its largest L).
+            double rotationA = 0.0, rotationB = 0.0, translation = 0.0, speed2 = 0.0;
+            const auto &joints = device_->joints();
+            for (const auto &cj : chain.joints)
+            {
+                const auto &joint = joints[static_cast<std::size_t>(cj.joint)];
+                for (int k = 0; k < joint.nv; ++k)
+                    speed2 += v[joint.iv + k] * v[joint.iv + k];
+            }
+            for (const auto &dof : chain.dofs)
+                if (!dof.rotation)
+                    translation += std::abs(v[dof.iv]);
+            for (const auto &cj : chain.joints)
+            {
+                const auto &joint = joints[static_cast<std::size_t>(cj.joint)];
+                double r = 0.0;
+                if (joint.type == model::JointType::Revolute || joint.type == model::JointType::Continuous)
+                    r = std::abs(v[joint.iv]);
+                else if (joint.type == model::JointType::Planar)
+                    r = std::abs(v[joint.iv + 2]);
+                else if (joint.type == model::JointType::Floating)
+                    r = v.segment<3>(joint.iv + 3).norm();
+                (cj.sideA ? rotationA : rotationB) += r;
+            }
+            if (!(speed2 > 0.0))
+                return 0.0;  // the segment does not move the chain: J does not change
+            const double drift = (rotationB + 2.0 * rotationA) * L + translation;
+            const model::DeviceData &data = ws.kinematics(*device_, q);
+            const Eigen::Vector3d &origin = data.framePoses[static_cast<std::size_t>(chain.frameB)].p;
+            const std::size_t m = chain.dofs.size();
+            // d_j² + 1 (rotation) or 1 (translation), summed from the far end: the deeper coordinates.
+            double deeper = 0.0, change = 0.0;
+            Eigen::MatrixXd &d2 = ws.matrix(40, static_cast<int>(std::max<std::size_t>(m, 1)), 1);  // slot 40: ours
+            for (std::size_t k = 0; k < m; ++k)
+                if (chain.dofs[k].rotation)
+                {
+                    const double d = (data.linkPoses[static_cast<std::size_t>(chain.dofs[k].centreLink)].p - origin).norm() + drift;
+                    d2(static_cast<Eigen::Index>(k), 0) = d * d;
+                }
+            int rotationsUpTo = 0;
+            for (std::size_t k = 0; k < m; ++k)
+                rotationsUpTo += chain.dofs[k].rotation ? 1 : 0;
+            for (std::size_t i = m; i-- > 0;)
+            {
+                const auto &dof = chain.dofs[i];
+                double B2;
+                if (dof.rotation)
+                {
+                    B2 = rotationsUpTo * d2(static_cast<Eigen::Index>(i), 0) + deeper;
+                    --rotationsUpTo;  // now the rotations strictly before i
+                    deeper += d2(static_cast<Eigen::Index>(i), 0) + 1.0;
+                }
+                else
+                {
+                    B2 = rotationsUpTo;  // the rotations before a translation
+                    deeper += 1.0;
+                }
+                change += std::abs(v[dof.iv]) * std::sqrt(B2);
+            }
+            return std::min(appendix, change / std::sqrt(speed2));
+        }
+
         // ---------------------------------------------------------------- RelativeTransformation
         FramePairFunction::FramePairFunction(const std::string &name, model::DeviceConstPtr device, int frameA,
                                              int frameB, model::ConfigurationSpace outputSpace)
@@ -180,6 +380,19 @@ namespace ompl_manip
         {
             checkFrame(*device_, frameA, true, "function '" + name + "'");
             checkFrame(*device_, frameB, false, "function '" + name + "'");
+            chain_ = framePairChain(frameA, frameB);
+        }
+
+        double FramePairFunction::rotationJacobianNormBound() const
+        {
+            return std::sqrt(static_cast<double>(chain_.nR + 3 * chain_.nS));
+        }
+
+        double FramePairFunction::analyticSegmentLipschitzConstant(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                                   const Eigen::Ref<const Eigen::VectorXd> &v,
+                                                                   FunctionWorkspace &ws) const
+        {
+            return frameSegmentBound(chain_, q, v, ws);
         }
 
         void DeviceFunction::markFrameDependency(int frame, std::vector<bool> &mask) const
@@ -204,7 +417,7 @@ namespace ompl_manip
 
         double FramePairFunction::analyticLipschitzConstant() const
         {
-            return frameLipschitzBound(frameA_, frameB_);
+            return chain_.boxBound;
         }
 
         RelativeTransformation::RelativeTransformation(const std::string &name, model::DeviceConstPtr device,
@@ -455,6 +668,21 @@ namespace ompl_manip
                 if (!f->lipschitzIsBound())
                     return false;
             return true;
+        }
+
+        double FunctionStack::analyticSegmentLipschitzConstant(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                               const Eigen::Ref<const Eigen::VectorXd> &v,
+                                                               FunctionWorkspace &ws) const
+        {
+            double s = 0.0;
+            for (const auto &f : functions_)
+            {
+                const double K = f->segmentLipschitzConstant(q, v, ws);
+                if (!(K >= 0.0))
+                    return -1.0;
+                s += K * K;
+            }
+            return std::sqrt(s);
         }
 
         double FunctionStack::analyticLipschitzConstant() const

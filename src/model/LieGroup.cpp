@@ -1,6 +1,8 @@
 #include "ompl_manip/model/LieGroup.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ompl_manip
 {
@@ -104,6 +106,41 @@ namespace ompl_manip
                 b = (1.0 - h * std::cos(h) / std::sin(h)) / t2;
             }
             return Eigen::Matrix3d::Identity() - 0.5 * W + b * W * W;
+        }
+
+        double so3LeftJacobianInverseNormBound(double theta)
+        {
+            const double t = std::max(theta, 0.0);
+            if (!(t < 2.0 * M_PI))
+                return std::numeric_limits<double>::infinity();
+            if (t < 1e-4)
+                return 1.0 + t * t / 24.0 + 1e-12;  // (t/2)/sin(t/2) = 1 + t²/24 + 7t⁴/5760 + …
+            const double h = 0.5 * t;
+            return std::max(1.0, h / std::sin(h));
+        }
+
+        double so3LeftJacobianInverseLipschitz(double theta)
+        {
+            const double t = std::max(theta, 0.0);
+            if (!(t < 2.0 * M_PI))
+                return std::numeric_limits<double>::infinity();
+            double b, db;
+            if (t < 1e-2)
+            {
+                // b = 1/12 + t²/720 + t⁴/30240 + …, b' = t/360 + t³/7560 + …: the next terms are
+                // positive and smaller than the doubled last one kept.
+                b = 1.0 / 12.0 + t * t / 720.0 + t * t * t * t / 15120.0;
+                db = t / 360.0 + t * t * t / 3780.0;
+            }
+            else
+            {
+                const double h = 0.5 * t, cot = std::cos(h) / std::sin(h), csc = 1.0 / std::sin(h);
+                const double u = 1.0 - h * cot;               // b = u / t²
+                const double du = 0.5 * (h * csc * csc - cot);  // du/dt
+                b = u / (t * t);
+                db = du / (t * t) - 2.0 * u / (t * t * t);
+            }
+            return 0.5 + std::abs(db) * t * t + 2.0 * std::abs(b) * t;
         }
 
         Eigen::Quaterniond quaternionIntegrate(const Eigen::Quaterniond &q, const Eigen::Vector3d &omega)

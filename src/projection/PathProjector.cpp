@@ -75,50 +75,32 @@ namespace ompl_manip
         double PathProjector::jacobianChangeBound(const Eigen::Ref<const Eigen::VectorXd> &q0,
                                                   const Eigen::Ref<const Eigen::VectorXd> &q1)
         {
-            if (blocks_.empty())
-            {
-                const auto &set = solver_.constraints();
-                bool known = settings_.lipschitz <= 0.0;
-                for (std::size_t i = 0; i < set.size() && known; ++i)
-                    known = set.constraint(i)->function()->lipschitzConstant() >= 0.0;
-                if (known && set.size() > 0)
-                {
-                    std::vector<bool> mask;
-                    for (std::size_t i = 0; i < set.size(); ++i)
-                    {
-                        const auto &f = *set.constraint(i)->function();
-                        f.velocityDependency(mask);
-                        Eigen::VectorXd m = Eigen::VectorXd::Zero(space_->nv());
-                        for (std::size_t k = 0; k < mask.size() && static_cast<int>(k) < m.size(); ++k)
-                            m[static_cast<Eigen::Index>(k)] = mask[k] ? 1.0 : 0.0;
-                        const double K = f.lipschitzConstant();
-                        blocks_.emplace_back(K * K, std::move(m));
-                    }
-                }
-                else
-                {
-                    const double K = lipschitzConstant();
-                    blocks_.emplace_back(K * K, dependency_);
-                }
-            }
             space_->difference(q0, q1, v_);
-            double s = 0.0;
-            for (const auto &b : blocks_)
-                s += b.first * v_.cwiseProduct(b.second).squaredNorm();
-            return std::sqrt(s);
+            if (settings_.lipschitz > 0.0)
+                return settings_.lipschitz * v_.cwiseProduct(dependency_).norm();
+            const auto &set = solver_.constraints();
+            if (knownConstants_ < 0)
+                knownConstants_ = set.size() > 0 && set.lipschitzIsKnown() ? 1 : 0;
+            if (knownConstants_ == 1)
+                return set.jacobianChangeBound(q0, v_, solver_.workspace());
+            return lipschitzConstant() * v_.cwiseProduct(dependency_).norm();  // a sampled estimate
         }
 
         bool PathProjector::checksJacobians()
         {
             if (checkJacobians_ < 0)
-                checkJacobians_ = settings_.lipschitz > 0.0 ? 0 : (solver_.constraints().lipschitzIsBound() ? 0 : 1);
+            {
+                const auto &set = solver_.constraints();
+                checkJacobians_ = settings_.lipschitz > 0.0 ? 0 : (set.lipschitzIsBound() ? 0 : 1);
+                piecewise_ = settings_.lipschitz <= 0.0 && set.hasPiecewiseFunction();
+            }
             return checkJacobians_ == 1;
         }
 
         double PathProjector::certifiedSigma(const Eigen::Ref<const Eigen::VectorXd> &a)
         {
             const double s = solver_.regularSigma(a);
-            if (s > 0.0 && checksJacobians())
+            if (s > 0.0 && (checksJacobians() || piecewise_))
                 Ja_ = solver_.sigmaJacobian();
             return s;
         }
@@ -128,9 +110,11 @@ namespace ompl_manip
         {
             if (!(sigmaA > 0.0))
                 return false;
-            if (!(jacobianChangeBound(a, b) < sigmaA))  // NaN refuses
+            if (!(jacobianChangeBound(a, b) < sigmaA))  // NaN and +∞ refuse
                 return false;
-            if (!checksJacobians())
+            // The constants are proofs on each smooth piece: a step between two pieces (a placement
+            // whose closest pair or clamp region changes) gets the a-posteriori check as well.
+            if (!checksJacobians() && !(piecewise_ && !solver_.constraints().samePieces(a, b, solver_.workspace())))
                 return true;
             solver_.jacobian(b, Jb_);
             return (Jb_ - Ja_).norm() < sigmaA;
@@ -273,8 +257,34 @@ namespace ompl_manip
                     continue;
                 }
                 // The step σ / K_eff along the direction to qe, K_eff = change / d (≤ K), never past qe.
-                const double change = jacobianChangeBound(current, qe);
-                double lambda = change > 0.0 ? std::min(d, sigma * d / change) : d;
+                // Segment constants shrink with the segment: grow λ to (near) the fixed point
+                // λ = σ / K(λ) of the chord current → q(λ) (a few rounds; the projected point is
+                // checked below).
+                // A segment constant may be +∞ on a long chord (it could reach a logarithm's cut
+                // locus) and finite on a shorter one: halve the chord until it is finite.
+                double lambda = d;
+                double change = jacobianChangeBound(current, qe);
+                while (std::isinf(change) && lambda >= settings_.lambdaMin)
+                {
+                    lambda *= 0.5;
+                    space_->interpolate(current, qe, lambda / d, q);
+                    change = jacobianChangeBound(current, q);
+                }
+                if (std::isnan(change))
+                    return false;
+                if (change > 0.0)
+                    lambda = std::min(lambda, sigma * lambda / change);
+                for (int round = 0; round < 3 && lambda < d; ++round)
+                {
+                    space_->interpolate(current, qe, lambda / d, q);
+                    const double c = jacobianChangeBound(current, q);  // K(λ) λ
+                    if (!(c > 0.0))
+                        break;
+                    const double grown = std::min(d, 0.95 * sigma * lambda / c);
+                    if (!(grown > 1.05 * lambda))
+                        break;
+                    lambda = grown;
+                }
                 for (;;)
                 {
                     if (!(lambda >= settings_.lambdaMin) || interrupted())
@@ -352,7 +362,8 @@ namespace ompl_manip
                         break;
                     }
                     // One IP inside the other's continuity ball (the larger ball decides).
-                    const double change = jacobianChangeBound(Q[k], Q[k + 1]);
+                    const bool fromK = sigma[k] >= sigma[k + 1];
+                    const double change = fromK ? jacobianChangeBound(Q[k], Q[k + 1]) : jacobianChangeBound(Q[k + 1], Q[k]);
                     const double radius = std::max(sigma[k], sigma[k + 1]);
                     if (!(change < radius))
                     {

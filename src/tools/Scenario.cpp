@@ -381,10 +381,12 @@ namespace ompl_manip
                                                "max_points_per_unit_length", "lipschitz"});
                         if (const YAML::Node n = g["lipschitz"])
                         {
+                            // Only the certain constant is left: `estimate` (a sampled K, no proof
+                            // inside a step) was removed once the segment bounds became tighter.
                             const std::string k = string(n, "graph.lipschitz");
-                            if (k != "bound" && k != "estimate")
-                                fail(n, "graph.lipschitz", "expected bound or estimate, got", k);
-                            s.estimateLipschitz = k == "estimate";
+                            if (k != "bound")
+                                fail(n, "graph.lipschitz",
+                                     "expected bound (the only value: every constant is a proven segment bound), got", k);
                         }
                         if (const YAML::Node n = g["crossed_foliation"])
                             s.crossedFoliation = boolean(n, "graph.crossed_foliation");
@@ -1254,7 +1256,6 @@ namespace ompl_manip
             options.guidance = guidance;
             options.crossedFoliation = scenario_.crossedFoliation;
             options.placementMargin = scenario_.placementMargin;
-            options.estimateLipschitz = scenario_.estimateLipschitz;
             graph::ConstraintGraphPtr g;
             try
             {

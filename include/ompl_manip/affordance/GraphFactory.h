@@ -70,12 +70,6 @@ namespace ompl_manip
             bool crossedFoliation{true};
             /** Gap kept between placed polygons (m): resting is then not a collision. */
             double placementMargin{0.002};
-            /** Lipschitz constants of the grasp functions: false, the Appendix-A bound (certain, and on
-                the UR5-like arm holding a ball 4.7 times the sampled estimate); true, the smaller of that
-                bound and estimateLipschitzConstant over the whole configuration space (200 samples,
-                safety factor 1.5): an estimate, not a bound, for fewer interpolation points. Placement
-                functions keep their bound (their sampled estimate sees the jumps between pairs). */
-            bool estimateLipschitz{false};
             double loopWeight{1.0};        ///< weight of the loop transitions
             double transitionWeight{1.0};  ///< weight of every other choosable transition
         };
@@ -120,8 +114,7 @@ namespace ompl_manip
             bool allowed(const std::string &gripper, const std::string &handle) const;
             /** \brief The grasp constraints of a pair (built on demand; throws std::invalid_argument on
                 an unknown name). */
-            GraspConstraints graspConstraints(const std::string &gripper, const std::string &handle,
-                                              bool estimateLipschitz = false) const;
+            GraspConstraints graspConstraints(const std::string &gripper, const std::string &handle) const;
             /** \brief The placement constraints of a placeable object, null pointers if it is not placeable. */
             PlacementConstraints placementConstraints(const std::string &object, double margin) const;
             /** \brief Whether the object has a floating or planar root joint. */

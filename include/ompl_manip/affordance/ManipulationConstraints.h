@@ -127,17 +127,29 @@ namespace ompl_manip
             void velocityDependency(std::vector<bool> &mask) const override;
 
         protected:
-            /** \brief The largest Appendix-A bound over the pairs, times the log-Jacobian factor. */
+            /** \brief A constant of each smooth piece (fixed closest pair, clamp region and feature)
+                for θ = ‖ω‖ < π: Appendix A of the pair composed with the log (see the segment form). */
             double analyticLipschitzConstant() const override;
-            /** \brief The factor on the log term is a heuristic: not a proven bound. */
-            bool analyticLipschitzIsBound() const override
+            /** \brief On the segment q → q ⊕ v, for the piece of q: Appendix A of the closest pair with
+                the distances at q (DeviceFunction::frameSegmentBound), composed with J_l⁻¹(ω):
+                g(θ_m) K_T + K_D(θ_m) g(θ_m) N², N = ‖J_ang‖_F, θ_m = ‖ω(q)‖ + N ‖v‖ (+∞ if θ_m ≥ π,
+                where the log jumps). Valid while the segment stays on the piece of q. */
+            double analyticSegmentLipschitzConstant(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                   const Eigen::Ref<const Eigen::VectorXd> &v,
+                                                   constraints::FunctionWorkspace &ws) const override;
+
+        public:
+            /** \brief The piece of q: closest pair, then the region of Q (inside, which edge, which vertex). */
+            int piece(const Eigen::Ref<const Eigen::VectorXd> &q, constraints::FunctionWorkspace &ws) const override;
+            bool isPiecewise() const override
             {
-                return false;
+                return true;
             }
 
         private:
             std::vector<ContactPolygon> objects_, supports_;
             Output output_;
+            std::vector<FramePairChain> pairChains_;  ///< per (object, support): objects × supports, support fastest
         };
 
         /** \brief The three constraints of an object's placement on a set of supports. */

@@ -88,6 +88,26 @@ namespace ompl_manip
                        FunctionWorkspace &workspace, Eigen::Ref<Eigen::VectorXd> e,
                        Eigen::Ref<Eigen::MatrixXd> *J) const;
 
+            /** \brief A constant K_e with ‖J_e(q ⊕ s v) − J_e(q)‖_F ≤ K_e · s · speed for s ∈ [0, 1], J_e
+                the Jacobian of the error f ⊖ rhs (the kept rows, before the inequality rows are
+                zeroed) and `speed` the norm of v over the
+                function's coordinates.
+                For a vector-valued f it is the function's segment constant K_f. Where the error goes
+                through a logarithm (SO(2), SO(3), the rotation of SE(3)) its Jacobian is D(e)·J_f with
+                D = J_l⁻¹(e) on each SO(3) block: with N_c ≥ ‖J_c‖_F along the segment (the smaller of
+                ‖J_c(q)‖_F + K_f speed and DifferentiableFunction::rotationJacobianNormBound) and
+                θ_m = ‖e_c(q)‖ + N_c speed ≥ ‖e_c‖ along the segment,
+                K_e = max_c g(θ_m) K_f + √(Σ_c (K_D(θ_m) g(θ_m) N_c ‖J_c(q)‖_F)²)
+                (g, K_D: model::so3LeftJacobianInverseNormBound / ...Lipschitz), over the rotation
+                components of which the mask keeps a row (the others are not part of the error). +∞
+                where the segment may reach the cut locus θ = π (the logarithm, hence the error,
+                jumps there); negative if the function's constant is unknown. Scratch: workspace
+                slots 16-18. */
+            double errorLipschitzOnSegment(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                           const Eigen::Ref<const Eigen::VectorXd> &v, double speed,
+                                           const Eigen::Ref<const Eigen::VectorXd> &rhs,
+                                           FunctionWorkspace &workspace) const;
+
         private:
             void init();
 
@@ -171,9 +191,24 @@ namespace ompl_manip
 
             /** \brief Lipschitz constant of the stacked Jacobian: √(Σ Kᵢ²) (negative if one is unknown). */
             double lipschitzConstant() const;
-            /** \brief Whether every function's constant is a proven bound of its error's Jacobian
-                (DifferentiableFunction::lipschitzIsBound); true for an empty set. */
+            /** \brief Whether every function's constant is a proven bound of its Jacobian
+                (DifferentiableFunction::lipschitzIsBound; the logarithm of rotation-valued errors is
+                composed in by Constraint::errorLipschitzOnSegment); true for an empty set. */
             bool lipschitzIsBound() const;
+            /** \brief Whether every function has a constant (proven or not): jacobianChangeBound is
+                then defined. */
+            bool lipschitzIsKnown() const;
+            /** \brief A bound of ‖J(q ⊕ s v) − J(q)‖_F for every s ∈ [0, 1], J the stacked error
+                Jacobian of every level: √(Σᵢ (Kᵢ ‖v‖ᵢ)²) with Kᵢ = errorLipschitzOnSegment and ‖v‖ᵢ the
+                norm over constraint i's coordinates. +∞ if nothing can be certified on the segment,
+                negative if a constant is unknown. */
+            double jacobianChangeBound(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                       const Eigen::Ref<const Eigen::VectorXd> &v, FunctionWorkspace &workspace) const;
+            /** \brief Whether some function is piecewise-defined (DifferentiableFunction::isPiecewise). */
+            bool hasPiecewiseFunction() const;
+            /** \brief Whether every piecewise function is on the same piece at a and at b. */
+            bool samePieces(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
+                            FunctionWorkspace &workspace) const;
 
             /** \brief Per velocity coordinate (nv), whether some constraint depends on it
                 (DifferentiableFunction::velocityDependency); all true for an empty set. */
@@ -188,6 +223,7 @@ namespace ompl_manip
                 ConstraintConstPtr constraint;
                 unsigned int level;
                 Eigen::VectorXd rhs;
+                Eigen::VectorXd dependency;  ///< 1 on the velocity coordinates the function depends on, else 0
             };
             std::vector<Entry> entries_;
             std::vector<int> levelRows_;

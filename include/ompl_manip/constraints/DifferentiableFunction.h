@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include <deque>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -110,19 +111,53 @@ namespace ompl_manip
                 estimate, which the continuous projectors then only use together with their
                 a-posteriori Jacobian check (PathProjector). */
             void setLipschitzConstant(double K, bool proven = true);
-            /** \brief Whether lipschitzConstant() is a proven bound of the Jacobian the solver uses, i.e.
-                of the Jacobian of the error: for a value in a vector space (or SO(2)) the error's
-                Jacobian is the function's; for SO(3)/SE(3) values the error is a logarithm and its
-                Jacobian D(e)·J_f, whose change the function's own bound of J_f does not bound. */
+            /** \brief Whether lipschitzConstant() (and segmentLipschitzConstant) is a proven bound of the
+                function's Jacobian J_f: the user's word if set, else analyticLipschitzIsBound(). For
+                SO(2)/SO(3)/SE(3) values the error a solver uses is a logarithm with Jacobian D(e)·J_f;
+                Constraint::errorLipschitzOnSegment composes the two (the function's bound covers J_f). */
             bool lipschitzIsBound() const
             {
                 if (userLipschitz_ >= 0.0)
                     return userLipschitzProven_;
-                return analyticLipschitzConstant() >= 0.0 && analyticLipschitzIsBound() && hasFlatError();
+                return analyticLipschitzConstant() >= 0.0 && analyticLipschitzIsBound();
             }
-            /** \brief The output space is a product of vector spaces and SO(2) (whose log has a constant
-                derivative): the error's Jacobian is the function's own. */
+            /** \brief A Lipschitz constant of J_f on the segment q → q ⊕ v of the configuration space:
+                ‖J_f(q ⊕ s v) − J_f(q ⊕ s' v)‖_F ≤ K ‖(s − s') v‖₂ for s, s' ∈ [0, 1] (norm over the
+                coordinates the function depends on). The user's constant if set; else the function's
+                own bound at the configurations involved (frame functions: Appendix A with the distances
+                of the joint centres at q and how far the segment can move them, much tighter than the
+                box-wide constant); else lipschitzConstant(). May be +∞ (nothing certifiable) and is
+                negative only when lipschitzConstant() is unknown. */
+            double segmentLipschitzConstant(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                            const Eigen::Ref<const Eigen::VectorXd> &v, FunctionWorkspace &ws) const
+            {
+                if (userLipschitz_ >= 0.0)
+                    return userLipschitz_;
+                return analyticSegmentLipschitzConstant(q, v, ws);
+            }
+            /** \brief A bound, valid at every configuration, of the Frobenius norm of the Jacobian rows
+                of the output's rotation components (SO(2), SO(3), the rotations of Planar and SE(3)):
+                how fast the rotation can turn per unit of ‖v‖. +∞ if unknown (the default). */
+            virtual double rotationJacobianNormBound() const
+            {
+                return std::numeric_limits<double>::infinity();
+            }
+            /** \brief The output space is a product of vector spaces (the error's Jacobian is J_f). */
             bool hasFlatError() const;
+            /** \brief Which smooth piece of a piecewise-defined function q lies in (the placement
+                function: closest pair and clamp region); the Lipschitz constants hold on each piece, not
+                across two. 0 for a smooth function. */
+            virtual int piece(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &ws) const
+            {
+                (void)q;
+                (void)ws;
+                return 0;
+            }
+            /** \brief Whether piece() can differ between two configurations. */
+            virtual bool isPiecewise() const
+            {
+                return false;
+            }
 
             /** \brief Mark (set to true) in `mask` (size nv) the velocity coordinates the value and the
                 Jacobian may depend on. The default marks all of them; functions of a few joints mark
@@ -145,6 +180,17 @@ namespace ompl_manip
             virtual bool analyticLipschitzIsBound() const
             {
                 return true;
+            }
+            /** \brief The function's own constant on the segment q → q ⊕ v (see
+                segmentLipschitzConstant); the default is analyticLipschitzConstant(). */
+            virtual double analyticSegmentLipschitzConstant(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                           const Eigen::Ref<const Eigen::VectorXd> &v,
+                                                           FunctionWorkspace &ws) const
+            {
+                (void)q;
+                (void)v;
+                (void)ws;
+                return analyticLipschitzConstant();
             }
         private:
             std::string name_;

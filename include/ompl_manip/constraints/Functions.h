@@ -32,8 +32,53 @@ namespace ompl_manip
             /** \brief Mark the velocity coordinates of the joints that move a frame (-1: the world, none). */
             void markFrameDependency(int frame, std::vector<bool> &mask) const;
             /** \brief Appendix A bound for the joints that move frame b relative to frame a
-                (-1: world). */
+                (-1: world), over the whole configuration space. */
             double frameLipschitzBound(int frameA, int frameB) const;
+
+        public:
+            /** \brief The joints that move frame b relative to frame a (in one chain, not both),
+                prepared once for frameSegmentBound. */
+            struct FramePairChain
+            {
+                struct Joint
+                {
+                    int joint;
+                    bool sideA;  ///< on frame a's chain (a rotation there turns the other points about it)
+                };
+                std::vector<Joint> joints;
+                /** One velocity coordinate of the chain from frame a to frame b (a's side reversed, a
+                    planar or free joint as translations then rotations about its moving origin). */
+                struct Dof
+                {
+                    int iv;          ///< velocity index
+                    bool rotation;   ///< a rotation about an axis through the child link's origin, else a translation
+                    int centreLink;  ///< the link whose origin the rotation axis passes through
+                };
+                std::vector<Dof> dofs;  ///< in chain order, from frame a to frame b
+                int frameB{-1};
+                int nR{0}, nT{0}, nS{0};
+                double boxBound{0.0};  ///< frameLipschitzBound(a, b)
+            };
+            FramePairChain framePairChain(int frameA, int frameB) const;
+            /** \brief An upper bound, on the whole segment q → q ⊕ v, of the largest distance from a
+                rotation centre of the chain (the child link origin of a revolute, continuous, planar or
+                free joint) to frame b's origin: L(q) measured by FK, and along the segment
+                L' ≤ (R_b + 2 R_a) L + T (R_b, R_a: rotation speeds on b's and a's side, ‖ω‖ for a free
+                joint; T: translation speeds), so L ≤ (L(q) + T) e^{R_b + 2 R_a} (Grönwall). */
+            double segmentDistanceBound(const FramePairChain &chain, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                        const Eigen::Ref<const Eigen::VectorXd> &v, FunctionWorkspace &ws) const;
+
+        protected:
+            /** \brief A constant K with ‖J(q ⊕ s v) − J(q)‖_F ≤ K s ‖v‖ on the segment, J the Jacobian of
+                the pose of b in a. The smallest of three proven bounds: the box-wide one; Appendix A
+                with L = segmentDistanceBound; and the directional one, Σ_k |v_k| B_k / ‖v‖, with B_k a
+                bound of ‖∂J/∂q_k‖_F along the segment from the distances d_j of the chain's rotation
+                centres to b's origin (at q, plus how far the segment can move them): for a rotation k,
+                B_k² = Σ_{j ≤ k, rotation} d_k² + Σ_{j > k} (rotation: d_j² + 1, translation: 1) (the
+                joints up to k see b's origin turn about k's axis; the deeper ones are turned as a
+                whole), for a translation k, B_k² = the number of rotations before k. */
+            double frameSegmentBound(const FramePairChain &chain, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                     const Eigen::Ref<const Eigen::VectorXd> &v, FunctionWorkspace &ws) const;
             model::DeviceConstPtr device_;
         };
 
@@ -53,11 +98,19 @@ namespace ompl_manip
             }
             /** \brief The joints supporting either frame. */
             void velocityDependency(std::vector<bool> &mask) const override;
+            /** \brief √(n_R + 3 n_S): the relative angular velocity has a unit column per rotation
+                (its axis, in frame A) and I₃ per free joint, at every configuration. */
+            double rotationJacobianNormBound() const override;
 
         protected:
             /** \brief Appendix A over the joints between the two frames. */
             double analyticLipschitzConstant() const override;
+            /** \brief Appendix A with the distances at q (frameSegmentBound). */
+            double analyticSegmentLipschitzConstant(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                   const Eigen::Ref<const Eigen::VectorXd> &v,
+                                                   FunctionWorkspace &ws) const override;
             int frameA_, frameB_;
+            FramePairChain chain_;
         };
 
         /** \brief Pose of frame B in frame A: value (p, q) ∈ R³ × SO(3). */
@@ -141,6 +194,10 @@ namespace ompl_manip
             /** \brief √(Σ Kᵢ²), unknown if one is unknown. */
             double analyticLipschitzConstant() const override;
             bool analyticLipschitzIsBound() const override;
+            /** \brief √(Σ Kᵢ²) of the stacked functions' segment constants. */
+            double analyticSegmentLipschitzConstant(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                   const Eigen::Ref<const Eigen::VectorXd> &v,
+                                                   FunctionWorkspace &ws) const override;
 
         private:
             std::vector<DifferentiableFunctionConstPtr> functions_;

@@ -97,6 +97,18 @@ namespace ompl_manip
         /** \brief Inverse of the left Jacobian: log(exp(δ) exp(ω)) = ω + J_l⁻¹(ω) δ to first order. */
         Eigen::Matrix3d so3LeftJacobianInverse(const Eigen::Vector3d &omega);
 
+        /** \brief A bound of the operator 2-norm of J_l⁻¹(ω) for every ‖ω‖ ≤ θ (θ ∈ [0, π]): the
+            singular values of J_l⁻¹(ω) are 1 (along ω) and (t/2) / sin(t/2) (twice, t = ‖ω‖), which
+            increases with t. Infinite for θ ≥ 2π. */
+        double so3LeftJacobianInverseNormBound(double theta);
+
+        /** \brief A Lipschitz constant of ω ↦ J_l⁻¹(ω) (operator 2-norm) on the ball ‖ω‖ ≤ θ
+            (θ ∈ [0, π]). With J_l⁻¹(ω) = I − ½[ω]× + b(t)[ω]×², b(t) = (1 − (t/2) cot(t/2)) / t²,
+            the derivative along a unit u is −½[u]× + b'(t)(ω̂·u)[ω]×² + b(t)([u]×[ω]× + [ω]×[u]×),
+            of norm at most ½ + b'(t) t² + 2 b(t) t; b and b' are positive and increase on [0, π], so
+            the value at θ bounds the ball. Infinite for θ ≥ 2π. */
+        double so3LeftJacobianInverseLipschitz(double theta);
+
         /** \brief Quaternion exponential applied on the left: exp(ω) ⊗ q (thesis Sec. 2.1.1.1). */
         Eigen::Quaterniond quaternionIntegrate(const Eigen::Quaterniond &q, const Eigen::Vector3d &omega);
 

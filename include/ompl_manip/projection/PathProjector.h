@@ -184,12 +184,13 @@ namespace ompl_manip
             /** \brief Euclidean norm of q1 ⊖ q0 over the coordinates the constraints depend on (the ‖·‖₂ of
                 Lemma 2.1). */
             double tangentDistance(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &q1);
-            /** \brief The bound of ‖J(q1) − J(q0)‖ that Lemma 2.1 compares with σ: K ‖q1 ⊖ q0‖ in the
-                thesis; here √(Σᵢ Kᵢ² ‖q1 ⊖ q0‖ᵢ²) over the constraints i of the set, each with its own
-                Lipschitz constant and the norm over the coordinates it depends on (the stacked Jacobian's
-                Frobenius norm splits by rows). Never larger than K ‖q1 ⊖ q0‖; much smaller when a motion
-                leaves some constraints still (an arm moving while the object's placement stays put).
-                With a user-given Lipschitz constant, it is that constant times tangentDistance. */
+            /** \brief A bound of ‖J(q) − J(q0)‖_F for every q on the segment q0 → q1, which Lemma 2.1
+                compares with σ(q0): ConstraintSet::jacobianChangeBound, √(Σᵢ (Kᵢ ‖q1 ⊖ q0‖ᵢ)²) over
+                the constraints i, each with its constant on this very segment (Appendix A with the
+                joint distances at q0, composed with the logarithm of rotation-valued errors) and the
+                norm over the coordinates it depends on. Not symmetric: the ball is centred at q0.
+                With a user-given Lipschitz constant, it is that constant times tangentDistance; with
+                an unknown constant (stock OMPL constraints), the sampled estimate times it. */
             double jacobianChangeBound(const Eigen::Ref<const Eigen::VectorXd> &q0,
                                        const Eigen::Ref<const Eigen::VectorXd> &q1);
             /** \brief σ_r at a regular point a (0 elsewhere), keeping J(a) for the a-posteriori check. */
@@ -210,8 +211,8 @@ namespace ompl_manip
             /** 1 for the velocity coordinates the constraints depend on, 0 elsewhere: the step of
                 Lemma 2.1 is measured over those only (ConstraintSet::velocityDependency). */
             Eigen::VectorXd dependency_;
-            /** Per constraint: K² and the 0/1 dependency mask (filled on first use). */
-            std::vector<std::pair<double, Eigen::VectorXd>> blocks_;
+            int knownConstants_{-1};  // every function has a constant: -1 not decided yet
+            bool piecewise_{false};   // some function is piecewise (decided with checkJacobians_)
             std::size_t projections_{0};
             std::function<bool()> interrupt_;
             Eigen::MatrixXd Ja_, Jb_;  // a-posteriori check: J at the centre of the ball, at the candidate

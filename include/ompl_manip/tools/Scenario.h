@@ -19,7 +19,7 @@
  *     placement_margin: 0.002              # >= 0
  *     collision_step: 0.02                 # configuration-space distance between collision checks (> 0)
  *     max_points_per_unit_length: 20       # N_max of the path projectors
- *     lipschitz: bound                     # grasp Lipschitz constants: bound (Appendix A) | estimate (> 0)
+ *     lipschitz: bound                     # the only value: proven segment bounds (Appendix A)
  *   start:
  *     joints: {ur5/shoulder_pan_joint: 0.0, ...}   # by device joint name; others neutral
  *     objects:                             # an object's root pose, or the pose a grasp gives it
@@ -122,7 +122,6 @@ namespace ompl_manip
             std::vector<affordance::Rule> rules;
             bool crossedFoliation{true};
             double placementMargin{0.002};
-            bool estimateLipschitz{false};  ///< graph.lipschitz: bound (default) | estimate
             double collisionStep{0.02};
             double maxPointsPerUnitLength{20.0};
             ConfigurationSpec start;

@@ -34,8 +34,10 @@
  *
  * UR5-like arm welding task (Table 2.2, Fig. 2.6): demos/models/ur5.urdf alone, gripper frame
  * demos::ur5GripperPlacement(), the gripper on the horizontal line through the "ready" pose
- * with fixed orientation (5 rows: y, z, orientation — as bench_projection), K from Appendix A
- * (NewtonRaphsonSolver::lipschitzConstant). On this line the constraint set is a union of curves
+ * with fixed orientation (5 rows: y, z, orientation — as bench_projection); the projectors
+ * certify with the constraint's segment constants (Constraint::errorLipschitzOnSegment: Appendix
+ * A with the joint distances at each IP, the directional bound, the orientation's logarithm),
+ * the trace below with the box-wide K (NewtonRaphsonSolver::lipschitzConstant). On this line the constraint set is a union of curves
  * (6 joints, 5 rows) along which wrist_2 stays at ±π/2 (|cos wrist_2| ≤ 1e-4 on every solution
  * we sampled); the elbow-up and elbow-down inverse-kinematics branches meet where arm and
  * forearm are aligned, at either end of the reach along the line (Fig. 2.6 (c) → (d)).
@@ -607,10 +609,14 @@ int main(int argc, char **argv)
     constraints::NewtonRaphsonSolver solver(u.space, u.welding);
     const double K = solver.lipschitzConstant();
     ompl::RNG rng(seed);
-    auto p = projectors(u.space, u.welding, K);
-    auto p40 = projectors(u.space, u.welding, K, 40.0);
+    // The projectors certify with the constraints' own segment constants (Appendix A with the
+    // joint distances at each IP, the directional bound): K below is the box-wide constant, for
+    // the report and the trace only.
+    auto p = projectors(u.space, u.welding, -1.0);
+    auto p40 = projectors(u.space, u.welding, -1.0, 40.0);
     Reference reference(u.space, u.welding, 5e-3);
-    std::cout << "\nUR5 welding line: K = " << K << " (Appendix A), seed " << seed << "\n";
+    std::cout << "\nUR5 welding line: box-wide K = " << K
+              << " (Appendix A); the projectors use the segment constants, seed " << seed << "\n";
 
     const std::vector<char> all;  // empty: count every segment
 

@@ -12,21 +12,24 @@
  * What the certificate rests on. A step a → b between consecutive IPs is
  * certified when (i) a is a regular point: the stacked Jacobian J(a) has full
  * rank over its active rows (NewtonRaphsonSolver::regularSigma; a
- * rank-deficient or singular point certifies nothing), and (ii) b lies in the
- * open continuity ball of a: jacobianChangeBound(a, b) < σ_r(a), where the
- * bound uses each constraint's Lipschitz constant K. When every constant is a
- * proven bound of the error's Jacobian (ConstraintSet::lipschitzIsBound), (ii)
- * is Lemma 2.1's hypothesis on the whole segment. When some constant is only
- * an estimate (a stock ompl::base::Constraint, a sampled K, a heuristic factor,
- * an SO(3)/SE(3)-valued error whose log Jacobian the function's bound does not
- * cover), the step must in addition pass an a-posteriori check with the
- * solver's own Jacobians at both ends, ‖J(b) − J(a)‖_F < σ_r(a) (Lemma 2.2's
- * condition measured at b); a step that fails it is halved (Progressive) or
- * subdivided (Global). What is then guaranteed: the rank condition holds at
- * every IP and between the Jacobians of consecutive IPs; inside a step it rests
- * on the estimated K. Where no row is active at a (all inequalities inactive),
- * the straight path is followed in samples pointwiseStep apart, each its own
- * projection.
+ * rank-deficient or singular point certifies nothing), and (ii) the change of J
+ * along the whole chord a → b is provably below σ_r(a):
+ * jacobianChangeBound(a, b) < σ_r(a), with constants computed for this chord
+ * (ConstraintSet::jacobianChangeBound): frame functions bound ‖∂J/∂q_k‖ from the
+ * distances of their joints to the frame at a, grown along the chord
+ * (DeviceFunction::frameSegmentBound); rotation-valued errors compose in their
+ * logarithm (Constraint::errorLipschitzOnSegment), +∞ where the chord may reach
+ * the cut locus. With proven constants (ConstraintSet::lipschitzIsBound) (ii) is
+ * Lemma 2.1's hypothesis on the segment. Two cases add an a-posteriori check
+ * with the solver's own Jacobians at both ends, ‖J(b) − J(a)‖_F < σ_r(a)
+ * (Lemma 2.2's condition measured at b), and a failing step is halved
+ * (Progressive) or subdivided (Global): a constant that is only an estimate (a
+ * stock ompl::base::Constraint, a user's setLipschitzConstant(K, false)), where
+ * the interior of the step then rests on the estimate; and a step whose ends lie
+ * on different pieces of a piecewise function (the placement function's closest
+ * pair or clamp region), where the constants hold on each piece only. Where no
+ * row is active at a (all inequalities inactive), the straight path is followed
+ * in samples pointwiseStep apart, each its own projection.
  *
  * Bounded work: every call stops after at most ProjectorSettings::maxPointsPerCall
  * IPs (and N_max per unit length), λ is halved at most log2(λ / λ_min) times,

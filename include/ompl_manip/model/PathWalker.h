@@ -24,6 +24,12 @@
  * non-finite configuration, the interrupt or the sample budget ends the walk:
  * nothing is ever skipped.
  *
+ * A part of a chain (walkPart: between two chord-length parameters, either way) is walked on the
+ * samples the whole chain's walk takes: the grid of each segment depends on that segment only, so
+ * every sample strictly inside the part is one that walk() checks on the whole chain, and the part
+ * adds its two ends (and, where an end is farther than `step` from its neighbour, samples between
+ * them). A part of a valid chain is therefore valid when its end is.
+ *
  * The walker owns scratch memory only (reused from call to call): one per
  * thread. It knows no constraints and no collision: the projection and
  * collision layers give it their curves and predicates.
@@ -35,6 +41,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace ompl_manip
@@ -109,6 +116,26 @@ namespace ompl_manip
                             WalkOrder order, const WalkSettings &settings, const std::function<bool()> &interrupt = {},
                             const Visitor &visit = {}, bool checkFirst = false);
 
+            /** \brief Walk the part of the chain between the chord-length parameters `from` and `to` (those of
+                pointAt(); to < from walks it backwards), from qFrom to qTo, the points of the chain at those
+                parameters as the caller holds them (a state's own configuration, equal to pointAt's up to
+                rounding). The samples are qFrom, every sample of walk(points, …) strictly between the two
+                ends, in the part's direction, and qTo; where an end lies farther than `step` from its
+                neighbour, samples of the curve between them are added (halving, as walk() does). Orders,
+                checkFirst, interrupt, budget and visitor as walk(); the part's samples are evaluated before
+                any is checked. WalkResult::segment and t give the last valid sample's place on the whole
+                chain (parameterOf() turns it into a chord-length parameter), `length` the length walked
+                along the part. */
+            WalkResult walkPart(const std::vector<Eigen::VectorXd> &points, const Curve &curve, double from, double to,
+                                const Eigen::Ref<const Eigen::VectorXd> &qFrom, const Eigen::Ref<const Eigen::VectorXd> &qTo,
+                                const Validity &valid, WalkOrder order, const WalkSettings &settings,
+                                const std::function<bool()> &interrupt = {}, const Visitor &visit = {},
+                                bool checkFirst = false);
+
+            /** \brief The segment and local parameter of the chord-length parameter s ∈ [0, 1] (as pointAt()
+                finds them): local ∈ [0, 1), except 1 on the last segment at s = 1. */
+            std::pair<std::size_t, double> locate(const std::vector<Eigen::VectorXd> &points, double s) const;
+
             /** \brief The point at parameter s ∈ [0, 1] of the chain, s measured along the chords
                 P_i → P_{i+1} (configuration-space distance): the curve of the chord that holds it, at
                 the chord's local fraction. False if the curve cannot evaluate it. */
@@ -129,8 +156,26 @@ namespace ompl_manip
                 double t;
                 Eigen::VectorXd q;
             };
+            /** Sample segment i as every walk does (its grid depends on that segment only): take(t, q, gap)
+                on each sample in order, t = 1 being P_{i+1}; a false return stops (Invalid is returned).
+                Counts evaluations in `samples`. */
+            WalkEnd sampleSegment(const std::vector<Eigen::VectorXd> &points, std::size_t i, const Curve &curve,
+                                  const WalkSettings &settings, const std::function<bool()> &interrupt,
+                                  std::size_t &samples,
+                                  const std::function<bool(double t, const Eigen::VectorXd &q, double gap)> &take);
+            /** Append to samples_ the samples of the curve on segment i strictly between (ta, qa) and (tb, qb)
+                that keep consecutive ones within the step (halving, as sampleSegment). */
+            WalkEnd bridge(std::size_t i, const Curve &curve, double ta, const Eigen::VectorXd &qa, double tb,
+                           const Eigen::VectorXd &qb, const WalkSettings &settings,
+                           const std::function<bool()> &interrupt, std::size_t &samples, std::size_t &stored);
+            void store(std::size_t &stored, std::size_t segment, double t, const Eigen::VectorXd &q);
+            /** Bisection order over samples_[begin, end); visits `first` (if given) then the range on success. */
+            WalkResult checkStored(WalkResult &r, std::size_t begin, std::size_t end, const Validity &valid,
+                                   const std::function<bool()> &interrupt, const Visitor &visit,
+                                   const Eigen::VectorXd *first);
             const ConfigurationSpace *space_;
             std::vector<Sample> samples_;
+            std::vector<Sample> part_;  // walkPart: the grid samples inside the part, in chain order
             Eigen::VectorXd q_, previous_;
         };
     }  // namespace model

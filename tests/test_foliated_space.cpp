@@ -155,6 +155,122 @@ TEST(FoliatedStateSpace, InterpolateStaysOnTheLeaf)
     EXPECT_LT(space->distance(m.get(), b.get()), 1e-6);
 }
 
+namespace
+{
+    /* The surface z = x² + 3y² of R³ (f = z − x² − 3y², J = (−2x, −6y, 1), Hessian norm 6): the projection of
+       a chord is a curve of the surface that depends on the chord, so the projection of the chord a → s,
+       s on the curve of a → b, is another curve than the piece of a → b up to s. */
+    std::shared_ptr<spaces::FoliatedStateSpace> bowl()
+    {
+        auto cs = std::make_shared<model::ConfigurationSpace>();
+        cs->addRealVector("xyz", Eigen::Vector3d::Constant(-3.0), Eigen::Vector3d::Constant(12.0));
+        constraints::ConstraintSet set;
+        set.add(std::make_shared<constraints::Constraint>(std::make_shared<constraints::VectorFunction>(
+            "bowl", 3, 1,
+            [](const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::Ref<Eigen::VectorXd> v) {
+                v[0] = q[2] - q[0] * q[0] - 3.0 * q[1] * q[1];
+            },
+            [](const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::Ref<Eigen::MatrixXd> J) {
+                J(0, 0) = -2.0 * q[0];
+                J(0, 1) = -6.0 * q[1];
+                J(0, 2) = 1.0;
+            },
+            6.0)));
+        return std::make_shared<spaces::FoliatedStateSpace>(cs, set);
+    }
+
+    Eigen::VectorXd onBowl(double x, double y)
+    {
+        return Eigen::Vector3d(x, y, x * x + 3.0 * y * y);
+    }
+}  // namespace
+
+/* A state that interpolate() puts on a motion records it; the pieces of that motion (prefix, suffix,
+   reversed, a piece of a piece) are interpolated and validated on the motion's own curve, a record is
+   copied and serialized with the state and ignored once the state's configuration is changed. */
+TEST(FoliatedStateSpace, PiecesOfAMotionFollowItsCurve)
+{
+    auto space = bowl();
+    auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+    // Valid: x ≤ 0.4 (the motion a → b crosses it).
+    si->setStateValidityChecker([&](const ompl::base::State *st) { return space->configuration(st)[0] <= 0.4; });
+    si->setStateValidityCheckingResolution(0.002);
+    spaces::FoliatedStateSpace::installMotionValidator(si);
+    si->setup();
+    ompl::base::ScopedState<> a(space), b(space), s(space), x(space), y(space), c(space), free(space);
+    space->setConfiguration(a.get(), onBowl(-1.0, 0.5));
+    space->setConfiguration(b.get(), onBowl(0.2, -0.4));
+    auto same = [&](const ompl::base::State *from, const ompl::base::State *to, double t, const ompl::base::State *q) {
+        space->interpolate(from, to, t, y.get());
+        return space->distance(q, y.get()) < 1e-9;
+    };
+    ASSERT_TRUE(si->checkMotion(a.get(), b.get()));
+    for (const double t : {0.3, 0.7})
+    {
+        space->interpolate(a.get(), b.get(), t, s.get());
+        EXPECT_GE(s->as<spaces::FoliatedStateSpace::StateType>()->motionParameter, 0.0);
+        EXPECT_TRUE(si->checkMotion(a.get(), s.get()));
+        EXPECT_TRUE(si->checkMotion(s.get(), b.get()));
+        EXPECT_TRUE(si->checkMotion(s.get(), a.get()));
+        for (const double t2 : {0.25, 0.5})
+        {
+            space->interpolate(a.get(), s.get(), t2, x.get());
+            EXPECT_TRUE(same(a.get(), b.get(), t * t2, x.get())) << t << " " << t2;
+            space->interpolate(s.get(), b.get(), t2, x.get());
+            EXPECT_TRUE(same(a.get(), b.get(), t + t2 * (1.0 - t), x.get())) << t << " " << t2;
+            space->interpolate(b.get(), s.get(), t2, x.get());
+            EXPECT_TRUE(same(a.get(), b.get(), 1.0 - t2 * (1.0 - t), x.get())) << t << " " << t2;
+            // A piece of a piece.
+            space->interpolate(x.get(), s.get(), 0.5, c.get());
+            EXPECT_TRUE(same(a.get(), b.get(), 0.5 * (1.0 - t2 * (1.0 - t)) + 0.5 * t, c.get())) << t << " " << t2;
+        }
+    }
+    // The state alone, without its record, is an ordinary state: the chord a → s is projected anew, another
+    // curve (what this space did for every piece before it recorded motions).
+    space->interpolate(a.get(), b.get(), 0.7, s.get());
+    space->copyState(free.get(), s.get());
+    space->clearMotion(free.get());
+    space->interpolate(a.get(), s.get(), 0.5, x.get());
+    space->interpolate(a.get(), free.get(), 0.5, c.get());
+    EXPECT_GT(space->distance(x.get(), c.get()), 1e-4);
+    EXPECT_TRUE(space->equalStates(s.get(), free.get()));  // the record is not part of the state's identity
+
+    // Copied and serialized with the state.
+    std::vector<unsigned char> buffer(space->getSerializationLength());
+    space->serialize(buffer.data(), s.get());
+    space->deserialize(c.get(), buffer.data());
+    space->interpolate(a.get(), c.get(), 0.5, y.get());
+    EXPECT_EQ(space->configuration(y.get()), space->configuration(x.get()));
+    space->copyState(c.get(), s.get());
+    space->interpolate(a.get(), c.get(), 0.5, y.get());
+    EXPECT_EQ(space->configuration(y.get()), space->configuration(x.get()));
+    // A state moved after its record was made: the record no longer holds and is ignored.
+    space->configuration(c.get()) = onBowl(-0.2, 0.3);
+    space->configuration(free.get()) = onBowl(-0.2, 0.3);
+    space->interpolate(a.get(), c.get(), 0.5, x.get());
+    space->interpolate(a.get(), free.get(), 0.5, y.get());
+    EXPECT_EQ(space->configuration(x.get()), space->configuration(y.get()));
+    // Samples record nothing.
+    auto sampler = space->allocDefaultStateSampler();
+    space->copyState(c.get(), s.get());
+    sampler->sampleUniform(c.get());
+    EXPECT_LT(c->as<spaces::FoliatedStateSpace::StateType>()->motionParameter, 0.0);
+
+    // The last valid state of a motion through the wall x > 0.4 lies on its curve: the motion to it is the
+    // valid piece, and its fraction is the parameter interpolate() gives it.
+    space->setConfiguration(b.get(), onBowl(1.0, -0.4));
+    std::pair<ompl::base::State *, double> lastValid(x.get(), 0.0);
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get(), lastValid));
+    ASSERT_GT(lastValid.second, 0.0);
+    EXPECT_LE(space->configuration(x.get())[0], 0.4);
+    EXPECT_TRUE(si->checkMotion(a.get(), x.get()));
+    EXPECT_FALSE(si->checkMotion(x.get(), b.get()));
+    space->interpolate(a.get(), b.get(), lastValid.second, y.get());
+    EXPECT_LT(space->distance(x.get(), y.get()), 1e-6);
+    space->interpolate(a.get(), x.get(), 0.5, c.get());
+    EXPECT_TRUE(same(a.get(), b.get(), 0.5 * lastValid.second, c.get()));
+}
+
 class StockPlannerOnLeaf : public testing::TestWithParam<std::string>
 {
 };

@@ -1,5 +1,6 @@
 /* MRRT's solutions reached through OMPL's own interfaces only: getSolutionPath(),
- * PathGeometric::interpolate(), check(), PathSimplifier (shortcuts, reduceVertices, simplifyMax).
+ * PathGeometric::interpolate(), check(), PathSimplifier (reduceVertices, collapseCloseVertices,
+ * shortcutPath, smoothBSpline, perturbPath, simplifyMax, simplify with findBetterGoal).
  * Every state these produce must satisfy the constraints of its graph state and be collision-free,
  * and consecutive states must be close (no jump): OMPL's interpolate() cuts each edge into pieces
  * no longer than the validity-checking resolution, so two consecutive output states farther apart
@@ -92,6 +93,18 @@ namespace
     }
 }  // namespace
 
+/* OMPL's PathSimplifier with its own seed (its generator is protected): reproducible whatever ran before. */
+class SeededSimplifier : public ompl::geometric::PathSimplifier
+{
+public:
+    SeededSimplifier(const ompl::base::SpaceInformationPtr &si, std::uint_fast32_t seed,
+                     const ompl::base::GoalPtr &goal = ompl::base::GoalPtr())
+      : ompl::geometric::PathSimplifier(si, goal)
+    {
+        rng_.setLocalSeed(seed);
+    }
+};
+
 class OmplInterfaces : public ::testing::TestWithParam<affordance::Guidance>
 {
 };
@@ -135,20 +148,64 @@ TEST_P(OmplInterfaces, SolutionInterpolatedCheckedAndSimplifiedStaysSound)
         fine.interpolate(static_cast<unsigned int>(solution.getStateCount() * 60));
         expectSound(fine, space, maxGap, "interpolate(n)", false);
 
-        ompl::geometric::PathSimplifier simplifier(si);
-        ompl::geometric::PathGeometric reduced(solution);
-        simplifier.reduceVertices(reduced);
-        EXPECT_TRUE(reduced.check()) << "after reduceVertices";
-        // KNOWN LIMITATION (issue 11, open): shortcutPath and simplifyMax cut motions at interpolated
-        // states and keep path[i] → s1 without checking it; here that sub-motion is projected anew (a
-        // chord of the certified curve), which can fail to certify or take another transition, so
-        // check() may then fail (seen on the way-point graph: a 0.097 step after simplifyMax). The
-        // benchmark database records OMPL's simplified_correct_solution for every run; asserting it
-        // here waits for sub-motions that reuse their parent's curve.
-        ompl::geometric::PathGeometric shortcut(solution);
-        simplifier.shortcutPath(shortcut);
-        if (!shortcut.check())
-            std::cout << "[ known ] shortcutPath gave a path check() refuses" << std::endl;
+        // OMPL's simplifier: every routine keeps the path valid for check(), and PathGeometric interpolates
+        // the result continuously on the constraints. shortcutPath, findBetterGoal, perturbPath and
+        // smoothBSpline cut motions at interpolated states and keep the pieces path[i] → s without
+        // checking them: those pieces are pieces of the certified curves they were cut from.
+        auto expectSimplifiedSound = [&](const ompl::geometric::PathGeometric &p, const std::string &what) {
+            EXPECT_TRUE(p.check()) << what << ": check()";
+            ompl::geometric::PathGeometric densified(p);
+            densified.interpolate(static_cast<unsigned int>(
+                std::max(60.0 * static_cast<double>(p.getStateCount()), 2.0 * p.length() / resolution)));
+            expectSound(densified, space, maxGap, what + ", interpolate(n)", false);
+        };
+        const auto seed = 9100u + static_cast<std::uint_fast32_t>(run);
+        {
+            SeededSimplifier simplifier(si, seed);
+            ompl::geometric::PathGeometric p(solution);
+            simplifier.reduceVertices(p);
+            expectSimplifiedSound(p, "reduceVertices");
+            simplifier.collapseCloseVertices(p);
+            expectSimplifiedSound(p, "collapseCloseVertices");
+        }
+        {
+            SeededSimplifier simplifier(si, seed);
+            ompl::geometric::PathGeometric p(solution);
+            simplifier.shortcutPath(p);
+            expectSimplifiedSound(p, "shortcutPath");
+            // Shortcuts of shortcuts: the pieces of pieces of one motion.
+            simplifier.shortcutPath(p);
+            simplifier.shortcutPath(p);
+            expectSimplifiedSound(p, "shortcutPath three times");
+        }
+        {
+            // On the densified solution: every motion is a piece of a motion of the solution.
+            SeededSimplifier simplifier(si, seed);
+            ompl::geometric::PathGeometric p(dense);
+            simplifier.shortcutPath(p);
+            expectSimplifiedSound(p, "shortcutPath after interpolate()");
+        }
+        {
+            SeededSimplifier simplifier(si, seed);
+            ompl::geometric::PathGeometric p(solution);
+            simplifier.smoothBSpline(p, 3, p.length() / 100.0);
+            expectSimplifiedSound(p, "smoothBSpline");
+            simplifier.perturbPath(p, 0.1 * space.getMaximumExtent(), 20, 10);
+            expectSimplifiedSound(p, "perturbPath");
+        }
+        {
+            SeededSimplifier simplifier(si, seed);
+            ompl::geometric::PathGeometric p(solution);
+            EXPECT_TRUE(simplifier.simplifyMax(p)) << "simplifyMax";
+            expectSimplifiedSound(p, "simplifyMax");
+        }
+        {
+            // With the goal: findBetterGoal joins a state cut from the path's end to a new goal state.
+            SeededSimplifier simplifier(si, seed, s.ss->getGoal());
+            ompl::geometric::PathGeometric p(solution);
+            EXPECT_TRUE(simplifier.simplify(p, 30.0 * kSlowdown)) << "simplify";
+            expectSimplifiedSound(p, "simplify with the goal");
+        }
     }
     EXPECT_GE(solved, std::min(wanted, 2));
 }
@@ -181,6 +238,79 @@ TEST(OmplInterfacesInterpolate, SameArgumentsSameState)
     }
     si->freeState(a);
     si->freeState(b);
+}
+
+/* A piece of a motion is a piece of that motion's own certified curve. OMPL's PathSimplifier cuts a
+   motion a → b at s = interpolate(a, b, t) and keeps a → s and s → b without checking them; PathGeometric
+   interpolates them again. On GraphStateSpace these pieces must follow the curve of a → b (a new projection
+   of the chord a → s is another curve: it may leave the leaf's tolerance, take another transition or fail
+   to certify), whatever the order in which they are cut: prefix, suffix, reversed, a piece of a piece. */
+TEST(OmplInterfacesSubMotions, PiecesOfAMotionFollowItsCertifiedCurve)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
+    for (const auto guidance : {affordance::Guidance::Waypoints, affordance::Guidance::None})
+    {
+        SCOPED_TRACE(affordance::guidanceName(guidance));
+        Solved s = solve(world, guidance, kSolveLimit, 7003u);
+        ASSERT_TRUE(s.ss->haveExactSolutionPath());
+        const auto si = s.ss->getSpaceInformation();
+        const auto &space = *si->getStateSpace();
+        const auto &path = s.ss->getSolutionPath();
+        const double resolution = si->getStateValidityCheckingResolution() * space.getMaximumExtent();
+        ompl::base::State *piece = si->allocState(), *x = si->allocState(), *y = si->allocState(),
+                          *u = si->allocState(), *v = si->allocState();
+        // The point at parameter t of the curve a → b, and whether the state x is that point.
+        auto same = [&](const ompl::base::State *a, const ompl::base::State *b, double t, const ompl::base::State *q) {
+            space.interpolate(a, b, t, y);
+            return si->distance(q, y) < 1e-9;
+        };
+        int edges = 0;
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        {
+            const ompl::base::State *a = path.getState(i), *b = path.getState(i + 1);
+            if (si->distance(a, b) < 4.0 * resolution)
+                continue;
+            ++edges;
+            SCOPED_TRACE("edge " + std::to_string(i));
+            for (const double t : {0.25, 0.5, 0.8})
+            {
+                space.interpolate(a, b, t, piece);
+                EXPECT_TRUE(si->checkMotion(a, piece)) << "prefix to " << t;
+                EXPECT_TRUE(si->checkMotion(piece, b)) << "suffix from " << t;
+                EXPECT_TRUE(si->checkMotion(piece, a)) << "reversed prefix to " << t;
+                EXPECT_TRUE(si->checkMotion(b, piece)) << "reversed suffix from " << t;
+                for (const double t2 : {0.3, 0.6})
+                {
+                    space.interpolate(a, piece, t2, x);
+                    EXPECT_TRUE(same(a, b, t * t2, x)) << "prefix to " << t << " at " << t2;
+                    space.interpolate(piece, b, t2, x);
+                    EXPECT_TRUE(same(a, b, t + t2 * (1.0 - t), x)) << "suffix from " << t << " at " << t2;
+                    space.interpolate(piece, a, t2, x);
+                    EXPECT_TRUE(same(a, b, t * (1.0 - t2), x)) << "reversed prefix to " << t << " at " << t2;
+                }
+            }
+            // Two cuts on one motion (shortcutPath's s0, s1 on one edge), and a piece of a piece.
+            space.interpolate(a, b, 0.3, u);
+            space.interpolate(a, b, 0.7, v);
+            EXPECT_TRUE(si->checkMotion(u, v));
+            EXPECT_TRUE(si->checkMotion(v, u));
+            space.interpolate(u, v, 0.5, x);
+            EXPECT_TRUE(same(a, b, 0.5, x));
+            space.interpolate(a, u, 0.5, x);  // 0.15 of a → b
+            space.interpolate(x, v, 0.5, piece);  // halfway from 0.15 to 0.7
+            EXPECT_TRUE(same(a, b, 0.425, piece));
+            EXPECT_TRUE(si->checkMotion(x, piece));
+            ompl::geometric::PathGeometric cut(si);
+            for (const ompl::base::State *st : {a, static_cast<const ompl::base::State *>(u),
+                                                static_cast<const ompl::base::State *>(v), b})
+                cut.append(st);
+            EXPECT_TRUE(cut.check());
+        }
+        EXPECT_GT(edges, 0);
+        for (auto *st : {piece, x, y, u, v})
+            si->freeState(st);
+    }
 }
 
 /* RRTConnect on the whole-graph space (the baseline): its connect loop does not poll the termination

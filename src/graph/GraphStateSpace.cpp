@@ -184,6 +184,18 @@ namespace ompl_manip
             return false;
         }
 
+        bool GraphStateSpace::pieceCurve(const ompl::base::State *s1, const ompl::base::State *s2, Workspace &ws,
+                                         MotionPiece &piece, projection::PathProjection &path) const
+        {
+            if (!motionPiece(s1, s2, piece) || !admits(piece.transition, piece.from, piece.to, ws) ||
+                !motionPath(piece.transition, piece.from, piece.to, ws, path))
+                return false;
+            auto &tp = transitionProjector(ws, piece.transition);
+            const auto curve = tp.pathProjector().curve(path.points);
+            return onMotionCurve(path.points, curve, piece.begin, configuration(s1)) &&
+                   onMotionCurve(path.points, curve, piece.end, configuration(s2));
+        }
+
         void GraphStateSpace::interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                                           ompl::base::State *state) const
         {
@@ -199,12 +211,39 @@ namespace ompl_manip
                 copyState(state, to);
                 return;
             }
+            auto ws = workspace();
+            auto *s = state->as<StateType>();
+            auto label = [&](int T) {
+                s->leaf = -1;
+                s->transition = T;
+                const int g = graph_->stateOf(configuration(state), ws->functions, solverSettings().tolerance);
+                s->graphState = g >= 0 ? g : graph_->transition(T).state;
+            };
+            projection::PathProjection path;
+            {
+                // A piece of a recorded motion: the point of that motion's own curve, on its transition and leaf.
+                MotionPiece piece;
+                if (pieceCurve(from, to, *ws, piece, path))
+                {
+                    const double u = piece.begin + t * (piece.end - piece.begin);
+                    Eigen::VectorXd q(configurationSpace().nq());
+                    auto &tp = transitionProjector(*ws, piece.transition);
+                    model::PathWalker walker(configurationSpace());
+                    if (walker.pointAt(path.points, tp.pathProjector().curve(path.points), u, q))
+                    {
+                        configuration(state) = q;
+                        label(piece.transition);
+                        recordMotion(state, piece.from, piece.to, piece.transition, u);
+                        return;
+                    }
+                }
+            }
             // Copies: `state` may be `from` or `to` (OMPL allows overlapping arguments).
             const Eigen::VectorXd qf = configuration(from);
             const Eigen::VectorXd qt = configuration(to);
             const int fromGraphState = graphStateOf(from);
             int T = motionTransition(from, to);
-            auto ws = workspace();
+            const bool admitted = T >= 0;
             if (T < 0 && fromGraphState >= 0)
             {
                 // No transition admits from → to: move toward `to` on the leaf of the first transition
@@ -217,26 +256,28 @@ namespace ompl_manip
                         break;
                     }
             }
-            auto *s = state->as<StateType>();
             if (T < 0)
             {
                 copyState(state, from);
                 return;
             }
-            projection::PathProjection path;
             const bool reached = motionPath(T, qf, qt, *ws, path);
             auto out = configuration(state);
+            bool onCurve = false;
             if (path.points.empty())
                 out = qf;
             else
             {
                 auto &tp = transitionProjector(*ws, T);
-                pointOnMotion(path.points, tp.pathProjector().curve(path.points), reached, qf, qt, t, out);
+                onCurve = pointOnMotion(path.points, tp.pathProjector().curve(path.points), reached, qf, qt, t, out);
             }
-            s->leaf = -1;
-            s->transition = T;
-            const int g = graph_->stateOf(out, ws->functions, solverSettings().tolerance);
-            s->graphState = g >= 0 ? g : graph_->transition(T).state;
+            label(T);
+            // A point of a certified motion that a transition admits records it: motions to and from it
+            // are pieces of that curve.
+            if (onCurve && admitted)
+                recordMotion(state, qf, qt, T, t);
+            else
+                clearMotion(state);
         }
 
         void GraphStateSpace::sanityChecks() const
@@ -277,6 +318,8 @@ namespace ompl_manip
         {
             auto *s = state->as<GraphStateSpace::StateType>();
             s->leaf = -1;
+            s->transition = -1;
+            graphSpace_->clearMotion(state);
             if (graphSpace_->graph().state(graphState).waypoint)
                 s->graphState = graphState;
             else if (graphSpace_->labelState(state) < 0)
@@ -346,12 +389,34 @@ namespace ompl_manip
             // termination condition).
             if (space_->configurationSpace().distance(q1, q2) < 1e-9)
                 return false;
-            const int T = space_->motionTransition(s1, s2);
-            if (T < 0)
-                return false;
             // One workspace and the leaf set once for the whole walk (not per sample).
             auto ws = space_->workspace();
             projection::PathProjection path;
+            auto labelled = [this](ompl::base::State *st, int T) {
+                auto *gs = st->as<GraphStateSpace::StateType>();
+                gs->transition = T;
+                if (space_->labelState(st) < 0)
+                    gs->graphState = space_->graph().transition(T).state;
+            };
+            {
+                // A piece of a recorded motion: that piece of the motion's own curve, walked on the samples
+                // of the whole motion's walk.
+                GraphStateSpace::MotionPiece piece;
+                if (space_->pieceCurve(s1, s2, *ws, piece, path))
+                {
+                    auto &tp = space_->transitionProjector(*ws, piece.transition);
+                    return space_->walkPiece(si_, path.points, tp.pathProjector().curve(path.points), piece.begin,
+                                             piece.end, s1, s2, lastValid, fraction,
+                                             [&](ompl::base::State *st, double u) {
+                                                 labelled(st, piece.transition);
+                                                 space_->recordMotion(st, piece.from, piece.to, piece.transition, u);
+                                             });
+                }
+            }
+            const int T = space_->motionTransition(s1, s2);
+            if (T < 0)
+                return false;
+            const Eigen::VectorXd q1c = q1, q2c = q2;
             const bool reached = space_->motionPath(T, q1, q2, *ws, path);
             if (path.points.empty())
                 return false;
@@ -359,11 +424,12 @@ namespace ompl_manip
             return space_->walkMotion(
                 si_, path.points, reached, s1, lastValid, fraction,
                 [&tp](const std::vector<Eigen::VectorXd> &P) { return tp.pathProjector().curve(P); },
-                [this, T](ompl::base::State *st) {
-                    auto *gs = st->as<GraphStateSpace::StateType>();
-                    gs->transition = T;
-                    if (space_->labelState(st) < 0)
-                        gs->graphState = space_->graph().transition(T).state;
+                [&](ompl::base::State *st, double u) {
+                    labelled(st, T);
+                    if (reached)
+                        space_->recordMotion(st, q1c, q2c, T, u);
+                    else
+                        space_->clearMotion(st);
                 });
         }
 

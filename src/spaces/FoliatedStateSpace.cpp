@@ -2,6 +2,7 @@
 
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -136,23 +137,48 @@ namespace ompl_manip
             // Copies: `state` may be `from` or `to` (OMPL allows overlapping arguments).
             const Eigen::VectorXd qf = configuration(from), qt = configuration(to);
             const int graphState = from->as<StateType>()->graphState, leaf = from->as<StateType>()->leaf;
+            auto *s = state->as<StateType>();
+            model::PathWalker walker(*space_);
             projection::PathProjection path;
+            {
+                // A piece of a recorded motion: the point of that motion's own curve.
+                MotionPiece piece;
+                if (pieceCurve(from, to, piece, path))
+                {
+                    const double u = piece.begin + t * (piece.end - piece.begin);
+                    Eigen::VectorXd q(qf.size());
+                    auto p = projectors_->acquire();
+                    if (walker.pointAt(path.points, p->curve(path.points), u, q))
+                    {
+                        configuration(state) = q;
+                        s->graphState = graphState;
+                        s->leaf = leaf;
+                        s->transition = -1;
+                        recordMotion(state, piece.from, piece.to, -1, u);
+                        return;
+                    }
+                }
+            }
             const bool reached = projectPath(qf, qt, path) && space_->distance(path.points.back(), qt) < 1e-6;
             auto out = configuration(state);
+            bool onCurve = false;
             if (path.points.empty())
                 out = qf;  // `from` is off the leaf: no motion
             else
             {
                 auto p = projectors_->acquire();
-                pointOnMotion(path.points, p->curve(path.points), reached, qf, qt, t, out);
+                onCurve = pointOnMotion(path.points, p->curve(path.points), reached, qf, qt, t, out);
             }
-            auto *s = state->as<StateType>();
             s->graphState = graphState;
             s->leaf = leaf;
             s->transition = -1;
+            if (onCurve)
+                recordMotion(state, qf, qt, -1, t);
+            else
+                clearMotion(state);
         }
 
-        void FoliatedStateSpace::pointOnMotion(const std::vector<Eigen::VectorXd> &P, const model::PathWalker::Curve &curve,
+        bool FoliatedStateSpace::pointOnMotion(const std::vector<Eigen::VectorXd> &P, const model::PathWalker::Curve &curve,
                                                bool reached, const Eigen::Ref<const Eigen::VectorXd> &from,
                                                const Eigen::Ref<const Eigen::VectorXd> &to, double t,
                                                Eigen::Ref<Eigen::VectorXd> out) const
@@ -161,9 +187,10 @@ namespace ompl_manip
             if (reached)
             {
                 // On the certified path to `to`, at fraction t of its length (along the IP chords).
-                if (!walker.pointAt(P, curve, t, out))
-                    out = from;
-                return;
+                if (walker.pointAt(P, curve, t, out))
+                    return true;
+                out = from;
+                return false;
             }
             // The motion stops short of `to` (the projection refused the rest, or `to` is off the leaf):
             // move by the absolute length t · d(from, to) along what was certified, and stay at `from`
@@ -176,14 +203,102 @@ namespace ompl_manip
             if (!(total > 0.0) || !(step > 0.0) || !walker.pointAt(P, curve, std::min(1.0, step / total), out) ||
                 !(space_->distance(out, to) <= D - 0.5 * std::min(step, total)))
                 out = from;
+            return false;
+        }
+
+        bool FoliatedStateSpace::motionPiece(const ompl::base::State *s1, const ompl::base::State *s2,
+                                             MotionPiece &piece) const
+        {
+            const int nq = space_->nq();
+            const auto *a = s1->as<StateType>(), *b = s2->as<StateType>();
+            // Where `other` lies on the motion recorded in `rec`: its own record of that motion, or an end of it.
+            auto on = [&](const StateType *rec, const ompl::base::State *other, double &u) {
+                const auto *o = other->as<StateType>();
+                if (o->motionParameter >= 0.0 && o->motionTransition == rec->motionTransition &&
+                    std::memcmp(o->motionEnds, rec->motionEnds, 2 * sizeof(double) * nq) == 0)
+                {
+                    u = o->motionParameter;
+                    return true;
+                }
+                const auto q = configuration(other);
+                for (int k = 0; k < 2; ++k)
+                    if (space_->distance(q, ConstMap(rec->motionEnds + k * nq, nq)) <= 1e-9)
+                    {
+                        u = k;
+                        return true;
+                    }
+                return false;
+            };
+            auto fill = [&](const StateType *rec) {
+                piece.from = ConstMap(rec->motionEnds, nq);
+                piece.to = ConstMap(rec->motionEnds + nq, nq);
+                piece.transition = rec->motionTransition;
+            };
+            if (b->motionParameter >= 0.0 && on(b, s1, piece.begin))
+            {
+                piece.end = b->motionParameter;
+                fill(b);
+                return true;
+            }
+            if (a->motionParameter >= 0.0 && on(a, s2, piece.end))
+            {
+                piece.begin = a->motionParameter;
+                fill(a);
+                return true;
+            }
+            return false;
+        }
+
+        bool FoliatedStateSpace::onMotionCurve(const std::vector<Eigen::VectorXd> &P, const model::PathWalker::Curve &curve,
+                                               double u, const Eigen::Ref<const Eigen::VectorXd> &q) const
+        {
+            model::PathWalker walker(*space_);
+            Eigen::VectorXd x(q.size());
+            return !P.empty() && walker.pointAt(P, curve, u, x) && space_->distance(x, q) <= 1e-5;
+        }
+
+        void FoliatedStateSpace::recordMotion(ompl::base::State *state, const Eigen::Ref<const Eigen::VectorXd> &from,
+                                              const Eigen::Ref<const Eigen::VectorXd> &to, int transition, double u) const
+        {
+            auto *s = state->as<StateType>();
+            const int nq = space_->nq();
+            Map(s->motionEnds, nq) = from;
+            Map(s->motionEnds + nq, nq) = to;
+            s->motionTransition = transition;
+            s->motionParameter = std::min(1.0, std::max(0.0, u));
+        }
+
+        void FoliatedStateSpace::clearMotion(ompl::base::State *state) const
+        {
+            state->as<StateType>()->motionParameter = -1.0;
+            state->as<StateType>()->motionTransition = -1;
+        }
+
+        bool FoliatedStateSpace::pieceCurve(const ompl::base::State *s1, const ompl::base::State *s2, MotionPiece &piece,
+                                            projection::PathProjection &path) const
+        {
+            if (!motionPiece(s1, s2, piece) || piece.transition != -1)
+                return false;
+            if (!projectPath(piece.from, piece.to, path) || space_->distance(path.points.back(), piece.to) >= 1e-6)
+                return false;
+            auto p = projectors_->acquire();
+            const auto curve = p->curve(path.points);
+            return onMotionCurve(path.points, curve, piece.begin, configuration(s1)) &&
+                   onMotionCurve(path.points, curve, piece.end, configuration(s2));
         }
 
         void FoliatedStateSpace::copyState(ompl::base::State *destination, const ompl::base::State *source) const
         {
             ConfigurationStateSpace::copyState(destination, source);
-            destination->as<StateType>()->graphState = source->as<StateType>()->graphState;
-            destination->as<StateType>()->leaf = source->as<StateType>()->leaf;
-            destination->as<StateType>()->transition = source->as<StateType>()->transition;
+            auto *d = destination->as<StateType>();
+            const auto *src = source->as<StateType>();
+            d->graphState = src->graphState;
+            d->leaf = src->leaf;
+            d->transition = src->transition;
+            d->motionParameter = src->motionParameter;
+            d->motionTransition = src->motionTransition;
+            if (src->motionParameter >= 0.0 && d != src)
+                std::memcpy(d->motionEnds, src->motionEnds, 2 * sizeof(double) * space_->nq());
         }
 
         bool FoliatedStateSpace::equalStates(const ompl::base::State *a, const ompl::base::State *b) const
@@ -202,6 +317,7 @@ namespace ompl_manip
         {
             auto *state = new StateType();
             allocValues(state);
+            state->motionEnds = new double[2 * static_cast<std::size_t>(space_->nq())]();
             return state;
         }
 
@@ -209,6 +325,7 @@ namespace ompl_manip
         {
             auto *s = static_cast<StateType *>(state);
             freeValues(s);
+            delete[] s->motionEnds;
             delete s;
         }
 
@@ -216,7 +333,13 @@ namespace ompl_manip
         {
             out << "Foliated state [" << configuration(state).transpose() << "] graph state "
                 << state->as<StateType>()->graphState << " leaf " << state->as<StateType>()->leaf << " transition "
-                << state->as<StateType>()->transition << std::endl;
+                << state->as<StateType>()->transition;
+            if (state->as<StateType>()->motionParameter >= 0.0)
+                out << " on the motion [" << ConstMap(state->as<StateType>()->motionEnds, space_->nq()).transpose()
+                    << "] → [" << ConstMap(state->as<StateType>()->motionEnds + space_->nq(), space_->nq()).transpose()
+                    << "] (transition " << state->as<StateType>()->motionTransition << ") at "
+                    << state->as<StateType>()->motionParameter;
+            out << std::endl;
         }
 
         void FoliatedStateSpace::printSettings(std::ostream &out) const
@@ -228,7 +351,8 @@ namespace ompl_manip
 
         unsigned int FoliatedStateSpace::getSerializationLength() const
         {
-            return ConfigurationStateSpace::getSerializationLength() + 3 * sizeof(int);
+            return ConfigurationStateSpace::getSerializationLength() + 4 * sizeof(int) +
+                   (1 + 2 * static_cast<unsigned int>(space_->nq())) * sizeof(double);
         }
 
         void FoliatedStateSpace::serialize(void *serialization, const ompl::base::State *state) const
@@ -238,6 +362,10 @@ namespace ompl_manip
             std::memcpy(bytes, &state->as<StateType>()->graphState, sizeof(int));
             std::memcpy(bytes + sizeof(int), &state->as<StateType>()->leaf, sizeof(int));
             std::memcpy(bytes + 2 * sizeof(int), &state->as<StateType>()->transition, sizeof(int));
+            std::memcpy(bytes + 3 * sizeof(int), &state->as<StateType>()->motionTransition, sizeof(int));
+            std::memcpy(bytes + 4 * sizeof(int), &state->as<StateType>()->motionParameter, sizeof(double));
+            std::memcpy(bytes + 4 * sizeof(int) + sizeof(double), state->as<StateType>()->motionEnds,
+                        2 * sizeof(double) * space_->nq());
         }
 
         void FoliatedStateSpace::deserialize(ompl::base::State *state, const void *serialization) const
@@ -247,6 +375,10 @@ namespace ompl_manip
             std::memcpy(&state->as<StateType>()->graphState, bytes, sizeof(int));
             std::memcpy(&state->as<StateType>()->leaf, bytes + sizeof(int), sizeof(int));
             std::memcpy(&state->as<StateType>()->transition, bytes + 2 * sizeof(int), sizeof(int));
+            std::memcpy(&state->as<StateType>()->motionTransition, bytes + 3 * sizeof(int), sizeof(int));
+            std::memcpy(&state->as<StateType>()->motionParameter, bytes + 4 * sizeof(int), sizeof(double));
+            std::memcpy(state->as<StateType>()->motionEnds, bytes + 4 * sizeof(int) + sizeof(double),
+                        2 * sizeof(double) * space_->nq());
         }
 
         void FoliatedStateSpace::installMotionValidator(const ompl::base::SpaceInformationPtr &si)
@@ -262,7 +394,7 @@ namespace ompl_manip
                                             double *fraction,
                                             const std::function<model::PathWalker::Curve(const std::vector<Eigen::VectorXd> &)>
                                                 &makeCurve,
-                                            const std::function<void(ompl::base::State *)> &label) const
+                                            const std::function<void(ompl::base::State *, double)> &label) const
         {
             // The one walker (model::PathWalker): samples at most the validity-checking resolution apart
             // in configuration-space distance, each checked in order; the longest valid prefix.
@@ -282,15 +414,53 @@ namespace ompl_manip
                 model::WalkOrder::Prefix, settings);
             freeState(scratch);
             const bool ok = r.valid() && reached;
+            const double u = ok ? 1.0 : walker.parameterOf(P, r.segment, r.t) * (r.length > 0.0 ? 1.0 : 0.0);
             if (lastValid)
             {
                 copyState(lastValid, s1);
                 configuration(lastValid) = r.lastValid;
                 if (label)
-                    label(lastValid);
+                    label(lastValid, u);
             }
             if (fraction)
-                *fraction = ok ? 1.0 : walker.parameterOf(P, r.segment, r.t) * (r.length > 0.0 ? 1.0 : 0.0);
+                *fraction = u;
+            return ok;
+        }
+
+        bool FoliatedStateSpace::walkPiece(ompl::base::SpaceInformation *si, const std::vector<Eigen::VectorXd> &P,
+                                           const model::PathWalker::Curve &curve, double begin, double end,
+                                           const ompl::base::State *s1, const ompl::base::State *s2,
+                                           ompl::base::State *lastValid, double *fraction,
+                                           const std::function<void(ompl::base::State *, double)> &label) const
+        {
+            // On the samples of the whole motion's walk (a piece of a valid motion is valid when its end
+            // is), from s1's configuration to s2's.
+            model::PathWalker walker(*space_);
+            model::WalkSettings settings;
+            settings.step = si->getStateValidityCheckingResolution() * getMaximumExtent();
+            ompl::base::State *scratch = allocState();
+            copyState(scratch, s1);
+            auto q = configuration(scratch);
+            const auto r = walker.walkPart(
+                P, curve, begin, end, configuration(s1), configuration(s2),
+                [&](const Eigen::Ref<const Eigen::VectorXd> &c) {
+                    q = c;
+                    return si->isValid(scratch);
+                },
+                model::WalkOrder::Prefix, settings);
+            freeState(scratch);
+            const bool ok = r.valid();
+            const double u = ok ? end : walker.parameterOf(P, r.segment, r.t);
+            if (lastValid)
+            {
+                copyState(lastValid, s1);
+                configuration(lastValid) = r.lastValid;
+                if (label)
+                    label(lastValid, u);
+            }
+            if (fraction)
+                *fraction = ok ? 1.0
+                               : (end != begin ? std::min(1.0, std::max(0.0, (u - begin) / (end - begin))) : 0.0);
             return ok;
         }
 
@@ -305,6 +475,7 @@ namespace ompl_manip
             for (unsigned int i = 0; i < attempts_; ++i)
             {
                 ambient_.sampleUniform(state);
+                foliated_->clearMotion(state);
                 if (foliated_->project(state))
                     return;
             }
@@ -316,6 +487,7 @@ namespace ompl_manip
             for (unsigned int i = 0; i < attempts_; ++i)
             {
                 ambient_.sampleUniformNear(state, near, distance);
+                foliated_->clearMotion(state);
                 if (foliated_->project(state))
                     return;
             }
@@ -326,6 +498,7 @@ namespace ompl_manip
             for (unsigned int i = 0; i < attempts_; ++i)
             {
                 ambient_.sampleGaussian(state, mean, stdDev);
+                foliated_->clearMotion(state);
                 if (foliated_->project(state))
                     return;
             }
@@ -349,17 +522,32 @@ namespace ompl_manip
         {
             if (fraction)
                 *fraction = 0.0;
-            const auto q2 = space_->configuration(s2);
+            const Eigen::VectorXd q1 = space_->configuration(s1), q2 = space_->configuration(s2);
             projection::PathProjection path;
-            const bool reached = space_->projectPath(space_->configuration(s1), q2, path) &&
+            auto segments = [this](const std::vector<Eigen::VectorXd> &P) -> model::PathWalker::Curve {
+                return [this, &P](std::size_t i, double t, Eigen::Ref<Eigen::VectorXd> out) {
+                    return space_->interpolateSegment(P[i], P[i + 1], t, out);
+                };
+            };
+            {
+                // A piece of a recorded motion: that piece of the motion's own curve.
+                FoliatedStateSpace::MotionPiece piece;
+                if (space_->pieceCurve(s1, s2, piece, path))
+                    return space_->walkPiece(si_, path.points, segments(path.points), piece.begin, piece.end, s1, s2,
+                                             lastValid, fraction, [&](ompl::base::State *st, double u) {
+                                                 space_->recordMotion(st, piece.from, piece.to, -1, u);
+                                             });
+            }
+            const bool reached = space_->projectPath(q1, q2, path) &&
                                  space_->configurationSpace().distance(path.points.back(), q2) < 1e-6;
             if (path.points.empty())
                 return false;
-            return space_->walkMotion(si_, path.points, reached, s1, lastValid, fraction,
-                                      [this](const std::vector<Eigen::VectorXd> &P) {
-                                          return [this, &P](std::size_t i, double t, Eigen::Ref<Eigen::VectorXd> out) {
-                                              return space_->interpolateSegment(P[i], P[i + 1], t, out);
-                                          };
+            return space_->walkMotion(si_, path.points, reached, s1, lastValid, fraction, segments,
+                                      [&](ompl::base::State *st, double u) {
+                                          if (reached)
+                                              space_->recordMotion(st, q1, q2, -1, u);
+                                          else
+                                              space_->clearMotion(st);
                                       });
         }
 

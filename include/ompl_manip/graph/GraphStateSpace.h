@@ -8,6 +8,11 @@
  * the transition's state on the same leaf, the continuous projection of the
  * straight path reaches it, and the densified projected path is collision-free
  * (GraphMotionValidator). Interpolation follows the same projected path.
+ * A motion between states that interpolate() put on one certified motion (or
+ * between such a state and an end of its motion) is that piece of the motion's
+ * curve, on the motion's transition and leaf (FoliatedStateSpace::StateType::
+ * motionEnds): what OMPL's PathSimplifier and PathGeometric expect of the pieces
+ * of a motion they cut.
  *
  * With it, stock OMPL planners (RRTConnect, …) run on manipulation problems:
  * they are the baselines Manipulation-RRT is compared to. MRRT takes the graph
@@ -71,6 +76,13 @@ namespace ompl_manip
                 transition's projector in ws keeps the leaf of q1. */
             bool motionPath(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
                             const Eigen::Ref<const Eigen::VectorXd> &q2, Workspace &ws,
+                            projection::PathProjection &path) const;
+
+            /** \brief When s1 → s2 is a piece of a motion recorded in s2 or s1 (FoliatedStateSpace::motionPiece)
+                whose transition admits its ends: that motion's certified curve (motionPath, reaching its end;
+                the transition's projector in ws keeps the motion's leaf) if it passes through s1 and s2 at
+                their parameters. False otherwise: the motion is then an ordinary one. */
+            bool pieceCurve(const ompl::base::State *s1, const ompl::base::State *s2, Workspace &ws, MotionPiece &piece,
                             projection::PathProjection &path) const;
 
             /** \brief Continuous projection of the straight path s1 → s2 along a transition (leaf from s1). */

@@ -10,6 +10,14 @@
  * collision layer. Each state also carries the constraint-graph state and
  * the leaf index that Manipulation-RRT uses (-1 when unused).
  *
+ * A state that interpolate() puts on a certified motion records that motion
+ * (its ends and the state's parameter on its curve, StateType::motionEnds):
+ * a motion between two states of one recorded motion, or between such a
+ * state and an end of its motion, is then that piece of the recorded curve —
+ * what OMPL's PathSimplifier (which keeps path[i] → interpolate(path[i],
+ * path[i+1], t) without checking it) and PathGeometric::interpolate() expect
+ * of a motion cut at an interpolated state — not a new projection of its chord.
+ *
  * Stock OMPL planners (RRTConnect, RRT, PRM, KPIECE1, …) plan on one leaf
  * with it: set FoliatedMotionValidator on the SpaceInformation
  * (FoliatedStateSpace::installMotionValidator(si)).
@@ -46,6 +54,24 @@ namespace ompl_manip
                     transition and leaf interpolation from or to this state follows
                     (graph::GraphStateSpace); not part of equalStates. */
                 int transition{-1};
+                /** The motion this state lies on (see the file comment), set by interpolate() and by the
+                    motion validator's last valid state when that motion's projected curve reaches its end:
+                    its ends (2 nq values: from, then to), its transition (-1 off a graph) and this state's
+                    chord-length parameter on its curve (negative: no motion recorded). Allocated with the
+                    state, copied and serialized with it; not part of equalStates. A record whose curve no
+                    longer passes through the state (its configuration changed since) is ignored. */
+                double *motionEnds{nullptr};
+                double motionParameter{-1.0};
+                int motionTransition{-1};
+            };
+
+            /** \brief A motion s1 → s2 that is a piece of a recorded motion (motionPiece()): that motion's ends
+                and transition, and the parameters of s1 and s2 on its curve. */
+            struct MotionPiece
+            {
+                Eigen::VectorXd from, to;
+                int transition{-1};
+                double begin{0.0}, end{1.0};
             };
 
             FoliatedStateSpace(ConfigurationSpaceConstPtr space, constraints::ConstraintSet constraints,
@@ -100,7 +126,8 @@ namespace ompl_manip
             void freeState(ompl::base::State *state) const override;
             void printState(const ompl::base::State *state, std::ostream &out) const override;
             void printSettings(std::ostream &out) const override;
-            /** \brief Serialized as q, then graph state and leaf index. */
+            /** \brief Serialized as q, then graph state, leaf index and transition, then the recorded motion
+                (transition, parameter, ends). */
             unsigned int getSerializationLength() const override;
             void serialize(void *serialization, const ompl::base::State *state) const override;
             void deserialize(ompl::base::State *state, const void *serialization) const override;
@@ -108,17 +135,40 @@ namespace ompl_manip
             /** \brief The point at t of a motion from → to whose projected path is P (from P.front()):
                 on the path at fraction t of its length if it reached `to`; otherwise by the length
                 t · d(from, to) along P, or `from` itself unless that brings it at least half that length
-                closer to `to` (see the implementation: what keeps RRTConnect's connect loop finite). */
-            void pointOnMotion(const std::vector<Eigen::VectorXd> &P, const model::PathWalker::Curve &curve, bool reached,
+                closer to `to` (see the implementation: what keeps RRTConnect's connect loop finite). True iff
+                `out` is the point at t of a curve that reached `to`. */
+            bool pointOnMotion(const std::vector<Eigen::VectorXd> &P, const model::PathWalker::Curve &curve, bool reached,
                                const Eigen::Ref<const Eigen::VectorXd> &from, const Eigen::Ref<const Eigen::VectorXd> &to,
                                double t, Eigen::Ref<Eigen::VectorXd> out) const;
+            /** \brief Whether s1 → s2 is a piece of a motion recorded in s2 or s1: both on one recorded motion,
+                or one of them on a recorded motion that the other ends (configuration within 1e-9 of that
+                end). Looks at the records only; the caller recomputes the motion's curve and checks that it
+                passes through both (onMotionCurve). */
+            bool motionPiece(const ompl::base::State *s1, const ompl::base::State *s2, MotionPiece &piece) const;
+            /** \brief Whether q is the point at parameter u of the curve through P (pointAt, within 1e-5). */
+            bool onMotionCurve(const std::vector<Eigen::VectorXd> &P, const model::PathWalker::Curve &curve, double u,
+                               const Eigen::Ref<const Eigen::VectorXd> &q) const;
+            /** \brief Record in `state` the motion from → to (transition, parameter u) / erase the record. */
+            void recordMotion(ompl::base::State *state, const Eigen::Ref<const Eigen::VectorXd> &from,
+                              const Eigen::Ref<const Eigen::VectorXd> &to, int transition, double u) const;
+            void clearMotion(ompl::base::State *state) const;
+            /** \brief Walk the piece between the parameters `begin` and `end` (end < begin: backwards) of the curve
+                through P, from s1 to s2, on the samples the whole motion's walk takes
+                (model::PathWalker::walkPart): as walkMotion, the fraction being that of the piece; `label` gets
+                the last valid state and its parameter on the whole curve. */
+            bool walkPiece(ompl::base::SpaceInformation *si, const std::vector<Eigen::VectorXd> &P,
+                           const model::PathWalker::Curve &curve, double begin, double end, const ompl::base::State *s1,
+                           const ompl::base::State *s2, ompl::base::State *lastValid, double *fraction,
+                           const std::function<void(ompl::base::State *, double)> &label) const;
+
             /** \brief Walk the projected path P of a motion from s1 for validity (model::PathWalker, the
                 validity-checking resolution as configuration-space step); the last valid state (labelled
-                by `label` if given) and its fraction of the motion. True iff reached and all valid. */
+                by `label` if given, with its chord-length parameter on P) and its fraction of the motion. True
+                iff reached and all valid. */
             bool walkMotion(ompl::base::SpaceInformation *si, const std::vector<Eigen::VectorXd> &P, bool reached,
                             const ompl::base::State *s1, ompl::base::State *lastValid, double *fraction,
                             const std::function<model::PathWalker::Curve(const std::vector<Eigen::VectorXd> &)> &makeCurve,
-                            const std::function<void(ompl::base::State *)> &label = {}) const;
+                            const std::function<void(ompl::base::State *, double)> &label = {}) const;
 
             /** \brief Install the FoliatedMotionValidator on si (call before si->setup()). */
             static void installMotionValidator(const ompl::base::SpaceInformationPtr &si);
@@ -134,6 +184,10 @@ namespace ompl_manip
             }
 
         private:
+            /** The certified curve of the recorded motion of `piece` on this leaf, through s1 and s2. */
+            bool pieceCurve(const ompl::base::State *s1, const ompl::base::State *s2, MotionPiece &piece,
+                            projection::PathProjection &path) const;
+            friend class FoliatedMotionValidator;
             using ProjectorPool = util::WorkspacePool<projection::PathProjector>;
             void rebuildPool();
 

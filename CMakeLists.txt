@@ -41,6 +41,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 set(OMPL_MANIP_SOURCES
+  src/util/Interrupt.cpp
   src/model/LieGroup.cpp
   src/model/ConfigurationSpace.cpp
   src/model/Device.cpp

@@ -106,3 +106,5 @@ target_link_libraries(ompl_manip_path_checker PUBLIC Eigen3::Eigen
 # Plans the scenario files with MRRT on every guidance and checks the paths with the checker.
 ompl_manip_add_test(test_path_checker test_path_checker.cpp)
 target_link_libraries(test_path_checker PRIVATE ompl_manip_path_checker)
+# util::InterruptScope, the projectors and spaces under it, planners::Interruptible
+ompl_manip_add_test(test_interrupt test_interrupt.cpp)

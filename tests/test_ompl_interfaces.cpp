@@ -9,11 +9,13 @@
  * and the collision checker; the independent checker of tests/support checks the same paths with
  * its own kinematics and geometry.
  *
- * Also: the same seed gives a byte-identical path file (`ompl-manip plan`, two processes), and the
- * RRTConnect baseline on the whole-graph space returns within its time limit.
+ * Also: the same seed gives a byte-identical path file (`ompl-manip plan`, two processes), the
+ * RRTConnect baseline on the whole-graph space returns, and the space's projections stop once an
+ * interrupt (planners::Interruptible's) holds.
  */
 #include <ompl_manip/planners/MRRT.h>
 #include <ompl_manip/tools/Scenario.h>
+#include <ompl_manip/util/Interrupt.h>
 
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -330,6 +332,66 @@ TEST(OmplInterfacesBaseline, RRTConnectOnTheGraphSpaceReturns)
     EXPECT_LT(elapsed, 30.0 * kSlowdown);
     if (ss->haveExactSolutionPath())
         EXPECT_TRUE(ss->getSolutionPath().check());
+}
+
+/* On the whole-graph space, RRTConnect's steps project long motions (toward random targets across the
+   space) and its connect loop does not poll the termination condition: under a util::InterruptScope
+   (what planners::Interruptible, the scenario's "RRTConnect", puts around solve()) the projection in
+   flight stops at the condition's next poll once it holds, the interpolation then does not move and a
+   valid motion is refused; under a condition that does not hold, results are those without a scope.
+   Polls are counted, no clock. */
+TEST(OmplInterfacesBaseline, GraphSpaceStopsItsProjectionsOnceAnInterruptHolds)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
+    const tools::ManipulationProblem problem = world.problem(affordance::Guidance::None);
+    auto ss = tools::makeGraphSetup(problem);
+    ss->setup();
+    const auto si = ss->getSpaceInformation();
+    const auto &space = *std::dynamic_pointer_cast<graph::GraphStateSpace>(ss->getStateSpace());
+    // One long motion holding the ball: from the goal, the arm to its start pose, the ball in the gripper.
+    ompl::base::ScopedState<> start(ss->getStateSpace()), far(start), x(start), y(start);
+    space.configuration(start.get()) = problem.goals.front();
+    const int held = space.labelState(start.get());
+    ASSERT_GE(held, 0);
+    space.configuration(far.get()) = problem.goals.front();
+    const int arm = problem.device->joints()[problem.device->jointIndex("ur5/shoulder_pan_joint")].iq;
+    space.configuration(far.get()).segment(arm, 6) = problem.start.segment(arm, 6);
+    ASSERT_TRUE(space.projectOntoState(held, space.configuration(far.get())));
+    ASSERT_EQ(space.labelState(far.get()), held);
+    space.interpolate(start.get(), far.get(), 0.5, x.get());
+    ASSERT_GT(si->distance(start.get(), x.get()), 0.1);
+    const bool valid = si->checkMotion(start.get(), x.get());
+    {
+        util::InterruptScope scope([]() { return false; });
+        space.interpolate(start.get(), far.get(), 0.5, y.get());
+        EXPECT_EQ(space.configuration(y.get()), space.configuration(x.get()));
+        EXPECT_EQ(si->checkMotion(start.get(), x.get()), valid);
+    }
+    {
+        util::InterruptScope scope([]() { return true; });
+        space.interpolate(start.get(), far.get(), 0.5, y.get());
+        EXPECT_LT(si->distance(start.get(), y.get()), 1e-12);
+        EXPECT_LT(y->as<graph::GraphStateSpace::StateType>()->motionParameter, 0.0);
+        EXPECT_FALSE(si->checkMotion(start.get(), x.get()));
+    }
+    // A condition that starts to hold at its 20th poll, in the middle of the projection: the call
+    // returns within a few more polls (the forward and the reverse projection each stop at their
+    // next one), with a state that records no motion.
+    int polls = 0, after = 0;
+    {
+        util::InterruptScope scope([&]() {
+            ++polls;
+            if (polls <= 20)
+                return false;
+            ++after;
+            return true;
+        });
+        space.interpolate(start.get(), far.get(), 0.5, y.get());
+    }
+    EXPECT_GT(polls, 20) << "the projection polls the condition";
+    EXPECT_LE(after, 6);
+    EXPECT_LT(y->as<graph::GraphStateSpace::StateType>()->motionParameter, 0.0);
 }
 
 /* The same seed gives a byte-identical path file. */

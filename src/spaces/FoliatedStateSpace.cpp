@@ -1,5 +1,7 @@
 #include "ompl_manip/spaces/FoliatedStateSpace.h"
 
+#include "ompl_manip/util/Interrupt.h"
+
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
@@ -411,7 +413,7 @@ namespace ompl_manip
                     q = c;
                     return si->isValid(scratch);
                 },
-                model::WalkOrder::Prefix, settings);
+                model::WalkOrder::Prefix, settings, util::interruptRequested);
             freeState(scratch);
             const bool ok = r.valid() && reached;
             const double u = ok ? 1.0 : walker.parameterOf(P, r.segment, r.t) * (r.length > 0.0 ? 1.0 : 0.0);
@@ -447,7 +449,7 @@ namespace ompl_manip
                     q = c;
                     return si->isValid(scratch);
                 },
-                model::WalkOrder::Prefix, settings);
+                model::WalkOrder::Prefix, settings, util::interruptRequested);
             freeState(scratch);
             const bool ok = r.valid();
             const double u = ok ? end : walker.parameterOf(P, r.segment, r.t);

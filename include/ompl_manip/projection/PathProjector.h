@@ -41,6 +41,7 @@
 
 #include "ompl_manip/constraints/NewtonRaphsonSolver.h"
 #include "ompl_manip/model/PathWalker.h"
+#include "ompl_manip/util/Interrupt.h"
 
 #include <ompl/util/ClassForward.h>
 
@@ -159,14 +160,15 @@ namespace ompl_manip
             }
 
             /** \brief A condition polled before every point projection (e.g. a planner's termination
-                condition): once it returns true, project() stops and returns the validated prefix. */
+                condition): once it returns true, project() stops and returns the validated prefix. The
+                condition of an util::InterruptScope living on the calling thread is polled as well. */
             void setInterrupt(std::function<bool()> interrupt)
             {
                 interrupt_ = std::move(interrupt);
             }
             bool interrupted() const
             {
-                return interrupt_ && interrupt_();
+                return (interrupt_ && interrupt_()) || util::interruptRequested();
             }
 
             /** \brief Number of Newton-Raphson projections run since construction (statistics). */

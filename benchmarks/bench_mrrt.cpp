@@ -52,6 +52,7 @@
 #include "common/ComparisonBenchmark.h"
 
 #include <ompl_manip/graph/GraphStateSpace.h>
+#include <ompl_manip/planners/Interruptible.h>
 #include <ompl_manip/planners/MRRT.h>
 #include <ompl_manip/spaces/CollisionValidityChecker.h>
 #include <ompl_manip/spaces/ConfigurationStateSpace.h>
@@ -240,7 +241,9 @@ namespace
         auto nocf = std::make_shared<planners::MRRT>(si);
         nocf->setName("MRRT_nocf");
         nocf->setCrossedFoliation(false);
-        auto rrtc = std::make_shared<og::RRTConnect>(si);
+        // Its steps project long motions and its connect loop does not poll the termination condition:
+        // Interruptible stops the projection in flight when the time is up (planners/Interruptible.h).
+        auto rrtc = std::make_shared<planners::Interruptible<og::RRTConnect>>(si);
         rrtc->setName("RRTConnect_graph");
         ss->setPlanner(mrrt);
         ss->setup();

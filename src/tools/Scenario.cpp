@@ -2,6 +2,7 @@
 
 #include "ompl_manip/collision/CollisionChecker.h"
 #include "ompl_manip/planners/ContinuousRRT.h"
+#include "ompl_manip/planners/Interruptible.h"
 #include "ompl_manip/planners/MRRT.h"
 
 #include <ompl/base/GenericParam.h>
@@ -175,13 +176,15 @@ namespace ompl_manip
             {
                 static const std::vector<PlannerType> table = {
                     {"MRRT", make<planners::MRRT>},
-                    {"RRTConnect", make<ompl::geometric::RRTConnect>},
-                    {"RRT", make<ompl::geometric::RRT>},
-                    {"BiTRRT", make<ompl::geometric::BiTRRT>},
-                    {"KPIECE1", make<ompl::geometric::KPIECE1>},
-                    {"PRM", make<ompl::geometric::PRM>},
-                    {"LazyPRM", make<ompl::geometric::LazyPRM>},
-                    {"EST", make<ompl::geometric::EST>},
+                    // Stock planners see ompl_manip's projections and walks stop when their time is up
+                    // (planners/Interruptible.h): RRTConnect's connect loop does not poll it itself.
+                    {"RRTConnect", make<planners::Interruptible<ompl::geometric::RRTConnect>>},
+                    {"RRT", make<planners::Interruptible<ompl::geometric::RRT>>},
+                    {"BiTRRT", make<planners::Interruptible<ompl::geometric::BiTRRT>>},
+                    {"KPIECE1", make<planners::Interruptible<ompl::geometric::KPIECE1>>},
+                    {"PRM", make<planners::Interruptible<ompl::geometric::PRM>>},
+                    {"LazyPRM", make<planners::Interruptible<ompl::geometric::LazyPRM>>},
+                    {"EST", make<planners::Interruptible<ompl::geometric::EST>>},
                     {"ContinuousRRT", make<planners::ContinuousRRT>},
                 };
                 return table;

@@ -646,8 +646,10 @@ TEST(PlacementConstraints, NamesRightHandSidesAndErrors)
     EXPECT_TRUE(errorJacobianMatches(*pc.placement, s.space(), q));
     EXPECT_TRUE(errorJacobianMatches(*pc.parametrization, s.space(), q));
 
-    // Lipschitz constant: 2 × the largest Appendix-A bound over the pairs (all four pairs are
-    // the box's floating joint against a static frame: compare with the relative transformation).
+    // Box-wide constant of a piece: the largest Appendix-A bound K over the pairs (all four pairs
+    // are the box's floating joint against a static frame: compare with the relative
+    // transformation) composed with the log at θ = π: g(π) K + K_D(π) g(π) N², g(π) = π/2,
+    // K_D(π) = ½ + π/4 (b(π) = 1/π², b'(π) = 1/(4π) − 2/π³), N² = 3 (the free joint's I₃).
     double K = 0.0;
     for (const auto *m : {&s.boxBottom, &s.boxTop})
         for (const auto *sp : {&s.table, &s.shelf})
@@ -656,7 +658,8 @@ TEST(PlacementConstraints, NamesRightHandSidesAndErrors)
             K = std::max(K, T.lipschitzConstant());
         }
     EXPECT_GT(K, 0.0);
-    EXPECT_NEAR(pc.function->lipschitzConstant(), 2.0 * K, 1e-12);
+    EXPECT_NEAR(pc.function->lipschitzConstant(), 0.5 * M_PI * (K + (0.5 + 0.25 * M_PI) * 3.0), 1e-9);
+    EXPECT_TRUE(pc.function->lipschitzIsBound());
 }
 
 // ==================================================================== (b) Jacobians

@@ -876,6 +876,47 @@ TEST_F(GraphPlanning, GraphStateSpaceLabelsStatesAndAdmitsMotionsOfTransitionsOn
     EXPECT_EQ(seen.size(), 3u) << "every state, way-point states included, is drawn";
 }
 
+/* OMPL takes a motion and its reverse for one motion: PathSimplifier::shortcutPath checks s0 → s1 and,
+   when s1 comes first on the path, keeps s1 → s0 without checking it; check() then walks it that way.
+   The loop of S0 admits a → b (b, on x = 0.5, is labelled S1, which has no transition lying in S0), and
+   no transition leaves S1 to reach a: b → a must still be the same motion, valid and interpolated on the
+   same leaf. (A regression test: the validator once refused b → a, and a simplified MRRT path of the
+   main job failed check().) */
+TEST_F(GraphPlanning, GraphStateSpaceAdmitsTheReverseOfAnAdmittedMotion)
+{
+    WaypointLines w;
+    auto space = std::make_shared<graph::GraphStateSpace>(w.graph);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    graph::GraphStateSpace::installMotionValidator(si);
+    si->setup();
+    ob::ScopedState<> a(space), b(space), x(space), y(space);
+    space->configuration(a.get()) = v2(-0.5, 0.0);
+    space->configuration(b.get()) = v2(0.5, 0.0);
+    EXPECT_EQ(space->labelState(a.get()), w.s0);
+    EXPECT_EQ(space->labelState(b.get()), w.s1);
+    ASSERT_GE(space->admittingTransition(a.get(), b.get()), 0);
+    EXPECT_EQ(space->admittingTransition(b.get(), a.get()), -1) << "the graph has no transition from S1 into S0";
+    EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
+    EXPECT_TRUE(si->checkMotion(b.get(), a.get())) << "the reverse of an admitted motion";
+    EXPECT_EQ(space->motionTransition(b.get(), a.get()), space->motionTransition(a.get(), b.get()));
+    constraints::FunctionWorkspace ws;
+    for (const double t : {0.25, 0.5, 0.8})
+    {
+        space->interpolate(a.get(), b.get(), 1.0 - t, x.get());
+        space->interpolate(b.get(), a.get(), t, y.get());
+        EXPECT_LT((Vec(space->configuration(x.get())) - Vec(space->configuration(y.get()))).norm(), 1e-9) << t;
+        EXPECT_TRUE(w.graph->contains(w.s0, space->configuration(y.get()), ws, 1e-6)) << t;
+        EXPECT_TRUE(si->checkMotion(b.get(), y.get())) << t;
+        EXPECT_TRUE(si->checkMotion(y.get(), a.get())) << t;
+    }
+    // As PathSimplifier::shortcutPath leaves it.
+    ompl::geometric::PathGeometric path(si);
+    path.append(b.get());
+    path.append(a.get());
+    EXPECT_TRUE(path.check());
+}
+
 // ====================================================================== MRRT
 
 TEST_F(GraphPlanning, MrrtNeedsCrossedFoliationToJoinGenericLeaves)

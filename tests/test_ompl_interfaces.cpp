@@ -219,6 +219,28 @@ INSTANTIATE_TEST_SUITE_P(Guidances, OmplInterfaces,
                              return std::string(affordance::guidanceName(info.param));
                          });
 
+/* PathSimplifier::shortcutPath checks a shortcut s0 → s1 and, when s1 comes first on the path, keeps
+   s1 → s0. On the way-point graph a loop of "free" may end at a configuration labelled with the grasp
+   state; its reverse leaves the grasp state, which has no transition lying in "free". (A regression
+   test: the space refused that reverse, and simplifyMax of this solution — MRRT seed 7011, simplifier
+   seed 25 — gave a path that check() refused, as run 22 of MRRT_waypoint in the main job.) */
+TEST(OmplInterfacesSimplify, ShortcutKeptInTheReverseDirectionPassesCheck)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
+    Solved s = solve(world, affordance::Guidance::Waypoints, kSolveLimit, 7011u);
+    ASSERT_TRUE(s.ss->haveExactSolutionPath());
+    const auto si = s.ss->getSpaceInformation();
+    ompl::geometric::PathGeometric p(s.ss->getSolutionPath());
+    ASSERT_TRUE(p.check());
+    SeededSimplifier simplifier(si, 25u);
+    simplifier.simplifyMax(p);
+    EXPECT_TRUE(p.check()) << "simplifyMax";
+    // Every motion of the result in both directions (OMPL takes a motion and its reverse for one).
+    for (std::size_t i = 0; i + 1 < p.getStateCount(); ++i)
+        EXPECT_TRUE(si->checkMotion(p.getState(i + 1), p.getState(i))) << "motion " << i << " reversed";
+}
+
 /* Interpolation depends on its arguments only: the same call gives the same state, whatever came
    before (no count of earlier calls, no memory of the previous target). */
 TEST(OmplInterfacesInterpolate, SameArgumentsSameState)

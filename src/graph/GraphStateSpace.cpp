@@ -156,7 +156,14 @@ namespace ompl_manip
                     if (admits(label, q1, q2, *ws))
                         return label;
             }
-            return admittingTransition(s1, s2);
+            const int forward = admittingTransition(s1, s2);
+            if (forward >= 0)
+                return forward;
+            // OMPL takes a motion and its reverse for one motion: PathSimplifier::shortcutPath checks
+            // s0 → s1 and keeps s1 → s0 when s1 comes first on the path, and check() then walks it that
+            // way. A transition admitting s2 → s1 holds both configurations on one of its leaves, and
+            // the motion s1 → s2 on that leaf is the reverse of one it admits: it is admitted too.
+            return admittingTransition(s2, s1);
         }
 
         bool GraphStateSpace::motionPath(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,

@@ -7,7 +7,10 @@
  * (Def. 3.3): it leaves the first state's graph state, the second state lies in
  * the transition's state on the same leaf, the continuous projection of the
  * straight path reaches it, and the densified projected path is collision-free
- * (GraphMotionValidator). Interpolation follows the same projected path.
+ * (GraphMotionValidator) — or a transition admits the reverse motion s2 → s1
+ * (OMPL treats a motion and its reverse as one: PathSimplifier::shortcutPath
+ * checks s0 → s1 and may keep s1 → s0). Interpolation follows the same
+ * projected path.
  * A motion between states that interpolate() put on one certified motion (or
  * between such a state and an end of its motion) is that piece of the motion's
  * curve, on the motion's transition and leaf (FoliatedStateSpace::StateType::
@@ -63,9 +66,12 @@ namespace ompl_manip
             int admittingTransition(const ompl::base::State *s1, const ompl::base::State *s2) const;
 
             /** \brief The transition a motion s1 → s2 follows: the transition label of s2, else of s1,
-                if it admits the pair (both in its state, on one leaf), else admittingTransition(s1, s2).
-                Interpolation and the motion validator both use it: a segment of a manipulation path is
-                interpolated along its own transition and leaf. */
+                if it admits the pair (both in its state, on one leaf), else admittingTransition(s1, s2),
+                else admittingTransition(s2, s1) (the reverse of an admitted motion lies on the same leaf of
+                the same transition: OMPL's PathSimplifier::shortcutPath checks a motion one way and keeps it
+                the other, so the validator's verdict must not depend on the direction). Interpolation and
+                the motion validator both use it: a segment of a manipulation path is interpolated along its
+                own transition and leaf. */
             int motionTransition(const ompl::base::State *s1, const ompl::base::State *s2) const;
             /** \brief Both configurations lie in the transition's state on one of its leaves. */
             bool admits(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
@@ -147,7 +153,7 @@ namespace ompl_manip
             unsigned int attempts_{10};
         };
 
-        /** \brief A motion is valid when a transition admits it (GraphStateSpace::admittingTransition),
+        /** \brief A motion is valid when a transition admits it or its reverse (GraphStateSpace::motionTransition),
             its continuous projection reaches the target and the densified path is collision-free. */
         class GraphMotionValidator : public spaces::FoliatedMotionValidator
         {

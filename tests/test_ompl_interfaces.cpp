@@ -80,10 +80,14 @@ namespace
             const int gs = s->as<graph::GraphStateSpace::StateType>()->graphState;
             EXPECT_GE(gs, 0) << what << ": state " << i << " has no graph state";
             if (gs >= 0)
+            {
                 EXPECT_TRUE(g.contains(gs, space.configuration(s), ws, tol))
                     << what << ": state " << i << " violates the constraints of '" << g.state(gs).name << "'";
+            }
             if (collisions)
+            {
                 EXPECT_TRUE(si->isValid(s)) << what << ": state " << i << " is in collision";
+            }
             if (i > 0)
             {
                 const double d = si->distance(path.getState(i - 1), s);
@@ -338,8 +342,8 @@ TEST(OmplInterfacesSubMotions, PiecesOfAMotionFollowItsCertifiedCurve)
 }
 
 /* RRTConnect on the whole-graph space (the baseline): its connect loop does not poll the termination
-   condition, so a motion toward an unreachable target must end by itself. Generous limit: 3 s of
-   planning must return within 30 s. */
+   condition, so a motion toward an unreachable target must end by itself. A hang is caught by the
+   test's ctest timeout; nothing here asserts on time. */
 TEST(OmplInterfacesBaseline, RRTConnectOnTheGraphSpaceReturns)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
@@ -348,12 +352,11 @@ TEST(OmplInterfacesBaseline, RRTConnectOnTheGraphSpaceReturns)
     auto ss = tools::makeGraphSetup(problem);
     ss->setPlanner(std::make_shared<ompl::geometric::RRTConnect>(ss->getSpaceInformation()));
     ss->setup();
-    const auto t0 = std::chrono::steady_clock::now();
     ss->solve(3.0);
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(elapsed, 30.0 * kSlowdown);
     if (ss->haveExactSolutionPath())
+    {
         EXPECT_TRUE(ss->getSolutionPath().check());
+    }
 }
 
 /* On the whole-graph space, RRTConnect's steps project long motions (toward random targets across the

@@ -124,8 +124,12 @@ namespace ompl_manip
             Eigen::MatrixXd &diff = ws.matrix(17, m, 1);
             Eigen::MatrixXd &Jf = ws.matrix(18, m, nv);
             Eigen::Ref<Eigen::VectorXd> val(value.col(0));
+            // ‖J_c(q)‖_F from the function's own bound where it has one (exact for frame functions):
+            // then the value alone is needed, not the Jacobian.
+            const double rotationNorm = function_->rotationJacobianNormBound();
+            const bool needJacobian = !std::isfinite(rotationNorm);
             Eigen::Ref<Eigen::MatrixXd> Jref(Jf);
-            function_->compute(q, ws, val, &Jref);
+            function_->compute(q, ws, val, needJacobian ? &Jref : nullptr);
             out.difference(rhs, val, diff.col(0));
             const double inf = std::numeric_limits<double>::infinity();
             double gMax = 1.0, extra = 0.0;
@@ -159,9 +163,9 @@ namespace ompl_manip
                 if (!kept)
                     continue;
                 const double theta = diff.col(0).segment(rv, rows).norm();
-                const double normJ = Jf.middleRows(rv, rows).norm();
+                const double normJ = needJacobian ? Jf.middleRows(rv, rows).norm() : rotationNorm;
                 // sup of ‖J_c‖ on the segment: its value at q grown by K, or the function's own bound.
-                const double normMax = std::min(normJ + K * speed, function_->rotationJacobianNormBound());
+                const double normMax = std::min(normJ + K * speed, rotationNorm);
                 const double thetaMax = theta + normMax * speed;
                 if (!(thetaMax < M_PI))
                     return inf;  // the segment may cross the cut locus, where the error jumps

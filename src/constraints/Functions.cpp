@@ -259,46 +259,77 @@ namespace ompl_manip
             return c;
         }
 
+        namespace
+        {
+            /* How fast the chord q → q ⊕ v moves the chain: rotation speeds on a's and b's side (‖ω‖ of a
+               free joint), translation speeds (‖v‖ of a planar or free joint's translation), and
+               ‖v‖² over the chain's coordinates. */
+            struct ChainSpeeds
+            {
+                double rotationA{0.0}, rotationB{0.0}, translation{0.0}, speed2{0.0};
+            };
+
+            ChainSpeeds chainSpeeds(const model::Device &device, const DeviceFunction::FramePairChain &chain,
+                                    const Eigen::Ref<const Eigen::VectorXd> &v)
+            {
+                ChainSpeeds s;
+                for (const auto &cj : chain.joints)
+                {
+                    const auto &joint = device.joints()[static_cast<std::size_t>(cj.joint)];
+                    s.speed2 += v.segment(joint.iv, joint.nv).squaredNorm();
+                    double rotation = 0.0;
+                    switch (joint.type)
+                    {
+                        case model::JointType::Revolute:
+                        case model::JointType::Continuous:
+                            rotation = std::abs(v[joint.iv]);
+                            break;
+                        case model::JointType::Prismatic:
+                            s.translation += std::abs(v[joint.iv]);
+                            break;
+                        case model::JointType::Planar:
+                            s.translation += v.segment<2>(joint.iv).norm();
+                            rotation = std::abs(v[joint.iv + 2]);
+                            break;
+                        case model::JointType::Floating:
+                            s.translation += v.segment<3>(joint.iv).norm();
+                            rotation = v.segment<3>(joint.iv + 3).norm();
+                            break;
+                        default:
+                            break;
+                    }
+                    (cj.sideA ? s.rotationA : s.rotationB) += rotation;
+                }
+                return s;
+            }
+
+            /* Grönwall on L' ≤ (R_b + 2 R_a) L + T (segmentDistanceBound); +∞ if it cannot be bounded. */
+            double grownDistance(double L, const ChainSpeeds &s)
+            {
+                const double growth = s.rotationB + 2.0 * s.rotationA;
+                if (!std::isfinite(growth) || !std::isfinite(s.translation) || growth > 50.0)
+                    return std::numeric_limits<double>::infinity();
+                return (L + s.translation) * std::exp(growth);
+            }
+
+            /* The largest distance at q from a rotation centre of the chain (the child link's origin: on
+               the axis of a revolute joint, the moving point of a planar or free joint) to b's origin. */
+            double centreDistance(const DeviceFunction::FramePairChain &chain, const model::DeviceData &data)
+            {
+                const Eigen::Vector3d &origin = data.framePoses[static_cast<std::size_t>(chain.frameB)].p;
+                double L = 0.0;
+                for (const auto &dof : chain.dofs)
+                    if (dof.rotation)
+                        L = std::max(L, (data.linkPoses[static_cast<std::size_t>(dof.centreLink)].p - origin).norm());
+                return L;
+            }
+        }  // namespace
+
         double DeviceFunction::segmentDistanceBound(const FramePairChain &chain, const Eigen::Ref<const Eigen::VectorXd> &q,
                                                     const Eigen::Ref<const Eigen::VectorXd> &v, FunctionWorkspace &ws) const
         {
             const model::DeviceData &data = ws.kinematics(*device_, q);
-            const Eigen::Vector3d &origin = data.framePoses[static_cast<std::size_t>(chain.frameB)].p;
-            double L = 0.0, rotationA = 0.0, rotationB = 0.0, translation = 0.0;
-            for (const auto &cj : chain.joints)
-            {
-                const auto &joint = device_->joints()[static_cast<std::size_t>(cj.joint)];
-                double rotation = 0.0;
-                switch (joint.type)
-                {
-                    case model::JointType::Revolute:
-                    case model::JointType::Continuous:
-                        rotation = std::abs(v[joint.iv]);
-                        break;
-                    case model::JointType::Prismatic:
-                        translation += std::abs(v[joint.iv]);
-                        continue;
-                    case model::JointType::Planar:
-                        translation += v.segment<2>(joint.iv).norm();
-                        rotation = std::abs(v[joint.iv + 2]);
-                        break;
-                    case model::JointType::Floating:
-                        translation += v.segment<3>(joint.iv).norm();
-                        rotation = v.segment<3>(joint.iv + 3).norm();
-                        break;
-                    default:
-                        continue;
-                }
-                // The rotation centre: the child link's origin (on the axis of a revolute joint, the
-                // moving point of a planar or free joint).
-                const auto &centre = data.linkPoses[static_cast<std::size_t>(joint.childLink)].p;
-                L = std::max(L, (centre - origin).norm());
-                (cj.sideA ? rotationA : rotationB) += rotation;
-            }
-            const double growth = rotationB + 2.0 * rotationA;
-            if (!std::isfinite(growth) || !std::isfinite(translation) || growth > 50.0)
-                return std::numeric_limits<double>::infinity();
-            return (L + translation) * std::exp(growth);
+            return grownDistance(centreDistance(chain, data), chainSpeeds(*device_, chain, v));
         }
 
         double DeviceFunction::frameSegmentBound(const FramePairChain &chain, const Eigen::Ref<const Eigen::VectorXd> &q,
@@ -306,62 +337,33 @@ namespace ompl_manip
         {
             if (chain.nR == 0 && chain.nS == 0)
                 return chain.boxBound;  // translations only: the Jacobian is constant
-            const double L = segmentDistanceBound(chain, q, v, ws);
+            const ChainSpeeds speeds = chainSpeeds(*device_, chain, v);
+            if (!(speeds.speed2 > 0.0))
+                return 0.0;  // the segment does not move the chain: J does not change
+            const model::DeviceData &data = ws.kinematics(*device_, q);
+            const double L = grownDistance(centreDistance(chain, data), speeds);
             if (!std::isfinite(L))
                 return chain.boxBound;
             const double appendix = std::min(appendixABound(chain.nR, chain.nT, chain.nS, L), chain.boxBound);
-            // The directional bound. How far the segment can move a centre relative to b's origin
-            // (the rate of Grönwall's bound, at its largest L).
-            double rotationA = 0.0, rotationB = 0.0, translation = 0.0, speed2 = 0.0;
-            const auto &joints = device_->joints();
-            for (const auto &cj : chain.joints)
-            {
-                const auto &joint = joints[static_cast<std::size_t>(cj.joint)];
-                for (int k = 0; k < joint.nv; ++k)
-                    speed2 += v[joint.iv + k] * v[joint.iv + k];
-            }
-            for (const auto &dof : chain.dofs)
-                if (!dof.rotation)
-                    translation += std::abs(v[dof.iv]);
-            for (const auto &cj : chain.joints)
-            {
-                const auto &joint = joints[static_cast<std::size_t>(cj.joint)];
-                double r = 0.0;
-                if (joint.type == model::JointType::Revolute || joint.type == model::JointType::Continuous)
-                    r = std::abs(v[joint.iv]);
-                else if (joint.type == model::JointType::Planar)
-                    r = std::abs(v[joint.iv + 2]);
-                else if (joint.type == model::JointType::Floating)
-                    r = v.segment<3>(joint.iv + 3).norm();
-                (cj.sideA ? rotationA : rotationB) += r;
-            }
-            if (!(speed2 > 0.0))
-                return 0.0;  // the segment does not move the chain: J does not change
-            const double drift = (rotationB + 2.0 * rotationA) * L + translation;
-            const model::DeviceData &data = ws.kinematics(*device_, q);
+            // The directional bound. How far the segment can move a centre relative to b's origin: the
+            // rate of Grönwall's bound at its largest L.
+            const double drift = (speeds.rotationB + 2.0 * speeds.rotationA) * L + speeds.translation;
             const Eigen::Vector3d &origin = data.framePoses[static_cast<std::size_t>(chain.frameB)].p;
-            const std::size_t m = chain.dofs.size();
-            // d_j² + 1 (rotation) or 1 (translation), summed from the far end: the deeper coordinates.
+            // From the far end: `deeper` sums d_j² + 1 (rotation) or 1 (translation) over the deeper
+            // coordinates, `rotationsUpTo` counts the rotations up to i (included).
             double deeper = 0.0, change = 0.0;
-            Eigen::MatrixXd &d2 = ws.matrix(40, static_cast<int>(std::max<std::size_t>(m, 1)), 1);  // slot 40: ours
-            for (std::size_t k = 0; k < m; ++k)
-                if (chain.dofs[k].rotation)
-                {
-                    const double d = (data.linkPoses[static_cast<std::size_t>(chain.dofs[k].centreLink)].p - origin).norm() + drift;
-                    d2(static_cast<Eigen::Index>(k), 0) = d * d;
-                }
-            int rotationsUpTo = 0;
-            for (std::size_t k = 0; k < m; ++k)
-                rotationsUpTo += chain.dofs[k].rotation ? 1 : 0;
-            for (std::size_t i = m; i-- > 0;)
+            int rotationsUpTo = chain.nR + 3 * chain.nS;
+            for (std::size_t i = chain.dofs.size(); i-- > 0;)
             {
                 const auto &dof = chain.dofs[i];
                 double B2;
                 if (dof.rotation)
                 {
-                    B2 = rotationsUpTo * d2(static_cast<Eigen::Index>(i), 0) + deeper;
+                    const double d =
+                        (data.linkPoses[static_cast<std::size_t>(dof.centreLink)].p - origin).norm() + drift;
+                    B2 = rotationsUpTo * d * d + deeper;
                     --rotationsUpTo;  // now the rotations strictly before i
-                    deeper += d2(static_cast<Eigen::Index>(i), 0) + 1.0;
+                    deeper += d * d + 1.0;
                 }
                 else
                 {
@@ -370,7 +372,7 @@ namespace ompl_manip
                 }
                 change += std::abs(v[dof.iv]) * std::sqrt(B2);
             }
-            return std::min(appendix, change / std::sqrt(speed2));
+            return std::min(appendix, change / std::sqrt(speeds.speed2));
         }
 
         // ---------------------------------------------------------------- RelativeTransformation

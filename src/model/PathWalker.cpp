@@ -53,40 +53,18 @@ namespace ompl_manip
         {
             if (points.empty())
                 return false;
-            const double total = chordLength(points);
-            if (!(s > 0.0) || !(total > 0.0))
+            if (points.size() == 1)
             {
                 out = points.front();
                 return true;
             }
-            if (s >= 1.0)
-            {
-                out = points.back();
-                return true;
-            }
-            const double target = s * total;
-            double acc = 0.0;
-            for (std::size_t i = 1; i < points.size(); ++i)
-            {
-                const double d = space_->distance(points[i - 1], points[i]);
-                if (acc + d >= target)
-                {
-                    const double local = d > 0.0 ? (target - acc) / d : 1.0;
-                    if (local <= 0.0)
-                    {
-                        out = points[i - 1];
-                        return true;
-                    }
-                    if (local >= 1.0)
-                    {
-                        out = points[i];
-                        return true;
-                    }
-                    return curve(i - 1, local, out);
-                }
-                acc += d;
-            }
-            out = points.back();
+            const auto at = locate(points, s);
+            if (!(at.second > 0.0))
+                out = points[at.first];
+            else if (at.second >= 1.0)
+                out = points[at.first + 1];
+            else
+                return curve(at.first, at.second, out);
             return true;
         }
 

@@ -97,7 +97,8 @@ namespace ompl_manip
                 D = J_l⁻¹(e) on each SO(3) block: with N_c ≥ ‖J_c‖_F along the segment (the smaller of
                 ‖J_c(q)‖_F + K_f speed and DifferentiableFunction::rotationJacobianNormBound) and
                 θ_m = ‖e_c(q)‖ + N_c speed ≥ ‖e_c‖ along the segment,
-                K_e = max_c g(θ_m) K_f + √(Σ_c (K_D(θ_m) g(θ_m) N_c ‖J_c(q)‖_F)²)
+                K_e = max_c g(θ_m) K_f + √(Σ_c (K_D(θ_m) g(θ_m) N_c ‖J_c(q)‖_F)²), ‖J_c(q)‖_F taken
+                as the function's bound where it has one (the Jacobian is then not computed)
                 (g, K_D: model::so3LeftJacobianInverseNormBound / ...Lipschitz), over the rotation
                 components of which the mask keeps a row (the others are not part of the error). +∞
                 where the segment may reach the cut locus θ = π (the logarithm, hence the error,

@@ -205,6 +205,13 @@ TEST(FoliatedStateSpace, PiecesOfAMotionFollowItsCurve)
         return space->distance(q, y.get()) < 1e-9;
     };
     ASSERT_TRUE(si->checkMotion(a.get(), b.get()));
+    // One curve both ways (OMPL's simplifier checks s0 → s1 and may keep s1 → s0).
+    EXPECT_TRUE(si->checkMotion(b.get(), a.get()));
+    for (const double t : {0.2, 0.6})
+    {
+        space->interpolate(b.get(), a.get(), t, x.get());
+        EXPECT_TRUE(same(a.get(), b.get(), 1.0 - t, x.get())) << "b → a at " << t;
+    }
     for (const double t : {0.3, 0.7})
     {
         space->interpolate(a.get(), b.get(), t, s.get());
@@ -261,6 +268,12 @@ TEST(FoliatedStateSpace, PiecesOfAMotionFollowItsCurve)
     space->setConfiguration(b.get(), onBowl(1.0, -0.4));
     std::pair<ompl::base::State *, double> lastValid(x.get(), 0.0);
     EXPECT_FALSE(si->checkMotion(a.get(), b.get(), lastValid));
+    EXPECT_FALSE(si->checkMotion(b.get(), a.get()));
+    // The start is checked too (OMPL lets a validator assume it valid): both ways alike, even for a
+    // start just behind the wall whose motion is valid everywhere else.
+    space->setConfiguration(c.get(), onBowl(0.4 + 1e-4, 0.0));
+    EXPECT_FALSE(si->checkMotion(c.get(), a.get()));
+    EXPECT_FALSE(si->checkMotion(a.get(), c.get()));
     ASSERT_GT(lastValid.second, 0.0);
     EXPECT_LE(space->configuration(x.get())[0], 0.4);
     EXPECT_TRUE(si->checkMotion(a.get(), x.get()));

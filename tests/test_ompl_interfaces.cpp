@@ -156,6 +156,9 @@ TEST_P(OmplInterfaces, SolutionInterpolatedCheckedAndSimplifiedStaysSound)
         // checking them: those pieces are pieces of the certified curves they were cut from.
         auto expectSimplifiedSound = [&](const ompl::geometric::PathGeometric &p, const std::string &what) {
             EXPECT_TRUE(p.check()) << what << ": check()";
+            ompl::geometric::PathGeometric reversed(p);
+            reversed.reverse();
+            EXPECT_TRUE(reversed.check()) << what << ", reversed: check()";
             ompl::geometric::PathGeometric densified(p);
             densified.interpolate(static_cast<unsigned int>(
                 std::max(60.0 * static_cast<double>(p.getStateCount()), 2.0 * p.length() / resolution)));
@@ -275,6 +278,13 @@ TEST(OmplInterfacesSubMotions, PiecesOfAMotionFollowItsCertifiedCurve)
                 continue;
             ++edges;
             SCOPED_TRACE("edge " + std::to_string(i));
+            // One curve both ways: OMPL's simplifier checks s0 → s1 and may keep s1 → s0.
+            EXPECT_EQ(si->checkMotion(b, a), si->checkMotion(a, b));
+            for (const double t : {0.3, 0.75})
+            {
+                space.interpolate(b, a, t, x);
+                EXPECT_TRUE(same(a, b, 1.0 - t, x)) << "b → a at " << t;
+            }
             for (const double t : {0.25, 0.5, 0.8})
             {
                 space.interpolate(a, b, t, piece);
@@ -332,6 +342,35 @@ TEST(OmplInterfacesBaseline, RRTConnectOnTheGraphSpaceReturns)
     EXPECT_LT(elapsed, 30.0 * kSlowdown);
     if (ss->haveExactSolutionPath())
         EXPECT_TRUE(ss->getSolutionPath().check());
+}
+
+/* Two cases a probe over 46 solutions found failing check() once pieces followed their curves (690
+   simplifier runs, each case the only failure of its kind): simplifyMax on the `states` graph kept the
+   reverse of a shortcut it had checked, another curve while motions were projected from their first
+   state; three shortcutPath calls on the way-point graph kept as the start of a reversed shortcut an
+   interpolated state in collision (between two samples of the motion it was cut from), which the motion
+   validator did not check. Motions now have one curve both ways and their start is checked. */
+TEST(OmplInterfacesSubMotions, SimplifierCasesThatKeptUncheckedMotions)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
+    {
+        Solved s = solve(world, affordance::Guidance::States, kSolveLimit, 4u);
+        ASSERT_TRUE(s.ss->haveExactSolutionPath());
+        SeededSimplifier simplifier(s.ss->getSpaceInformation(), 4u);
+        ompl::geometric::PathGeometric p(s.ss->getSolutionPath());
+        simplifier.simplifyMax(p);
+        EXPECT_TRUE(p.check()) << "states graph, simplifyMax";
+    }
+    {
+        Solved s = solve(world, affordance::Guidance::Waypoints, kSolveLimit, 4u);
+        ASSERT_TRUE(s.ss->haveExactSolutionPath());
+        SeededSimplifier simplifier(s.ss->getSpaceInformation(), 402u);
+        ompl::geometric::PathGeometric p(s.ss->getSolutionPath());
+        for (int k = 0; k < 3; ++k)
+            simplifier.shortcutPath(p);
+        EXPECT_TRUE(p.check()) << "way-point graph, shortcutPath three times";
+    }
 }
 
 /* On the whole-graph space, RRTConnect's steps project long motions (toward random targets across the

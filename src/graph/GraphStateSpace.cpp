@@ -159,41 +159,84 @@ namespace ompl_manip
             return admittingTransition(s1, s2);
         }
 
+        bool GraphStateSpace::motionCurve(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
+                                          const Eigen::Ref<const Eigen::VectorXd> &q2, Workspace &ws,
+                                          projection::PathProjection &path, bool &reversed) const
+        {
+            // One curve for q1 → q2 and q2 → q1 (OMPL's PathSimplifier checks s0 → s1 and may keep s1 → s0):
+            // the projection from the first of the two in lexicographic order, on its leaf, or the reverse
+            // of the projection from the other (the certificate is not symmetric: σ differs at the two
+            // ends) on that one's leaf.
+            auto &tp = transitionProjector(ws, transition);
+            const auto &cs = configurationSpace();
+            const bool q1First = canonicalOrder(q1, q2);
+            const auto &c1 = q1First ? q1 : q2;
+            const auto &c2 = q1First ? q2 : q1;
+            reversed = !q1First;
+            projection::PathProjection fromFirst, fromSecond;
+            tp.setLeafFrom(c1);
+            if (tp.projectPath(c1, c2, fromFirst) && cs.distance(fromFirst.points.back(), c2) < 1e-6)
+            {
+                path = std::move(fromFirst);
+                return true;
+            }
+            tp.setLeafFrom(c2);
+            if (tp.projectPath(c2, c1, fromSecond) && cs.distance(fromSecond.points.back(), c1) < 1e-6)
+            {
+                std::reverse(fromSecond.points.begin(), fromSecond.points.end());
+                fromSecond.points.front() = c1;
+                path = std::move(fromSecond);
+                return true;
+            }
+            // Not joined: the validated prefix from q1, on q1's leaf.
+            reversed = false;
+            if (q1First)
+            {
+                tp.setLeafFrom(q1);
+                path = std::move(fromFirst);
+            }
+            else
+                path = std::move(fromSecond);
+            return false;
+        }
+
         bool GraphStateSpace::motionPath(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
                                          const Eigen::Ref<const Eigen::VectorXd> &q2, Workspace &ws,
                                          projection::PathProjection &path) const
         {
-            auto &tp = transitionProjector(ws, transition);
-            tp.setLeafFrom(q1);
-            const auto &cs = configurationSpace();
-            if (tp.projectPath(q1, q2, path) && cs.distance(path.points.back(), q2) < 1e-6)
-                return true;
-            // The certificate is not symmetric (σ differs at the two ends): a motion whose reverse is
-            // certified is the same curve (proj(straight(a, b)(t)) = proj(straight(b, a)(1 − t))).
-            projection::PathProjection reverse;
-            tp.setLeafFrom(q2);
-            if (tp.projectPath(q2, q1, reverse) && cs.distance(reverse.points.back(), q1) < 1e-6)
-            {
-                std::reverse(reverse.points.begin(), reverse.points.end());
-                reverse.points.front() = q1;
-                path = std::move(reverse);
-                tp.setLeafFrom(q1);
-                return true;
-            }
-            tp.setLeafFrom(q1);
-            return false;
+            bool reversed = false;
+            const bool joined = motionCurve(transition, q1, q2, ws, path, reversed);
+            if (reversed)
+                std::reverse(path.points.begin(), path.points.end());
+            return joined;
         }
 
         bool GraphStateSpace::pieceCurve(const ompl::base::State *s1, const ompl::base::State *s2, Workspace &ws,
                                          MotionPiece &piece, projection::PathProjection &path) const
         {
+            bool reversed = false;
             if (!motionPiece(s1, s2, piece) || !admits(piece.transition, piece.from, piece.to, ws) ||
-                !motionPath(piece.transition, piece.from, piece.to, ws, path))
+                !motionCurve(piece.transition, piece.from, piece.to, ws, path, reversed) || reversed)
                 return false;
             auto &tp = transitionProjector(ws, piece.transition);
             const auto curve = tp.pathProjector().curve(path.points);
             return onMotionCurve(path.points, curve, piece.begin, configuration(s1)) &&
                    onMotionCurve(path.points, curve, piece.end, configuration(s2));
+        }
+
+        bool GraphStateSpace::ordinaryCurve(const ompl::base::State *s1, const ompl::base::State *s2, int transition,
+                                            Workspace &ws, MotionPiece &piece, projection::PathProjection &path) const
+        {
+            const auto q1 = configuration(s1);
+            const auto q2 = configuration(s2);
+            bool reversed = false;
+            const bool joined = motionCurve(transition, q1, q2, ws, path, reversed);
+            piece.from = reversed ? q2 : q1;
+            piece.to = reversed ? q1 : q2;
+            piece.transition = transition;
+            piece.begin = reversed ? 1.0 : 0.0;
+            piece.end = reversed ? 0.0 : 1.0;
+            return joined;
         }
 
         void GraphStateSpace::interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
@@ -219,32 +262,47 @@ namespace ompl_manip
                 const int g = graph_->stateOf(configuration(state), ws->functions, solverSettings().tolerance);
                 s->graphState = g >= 0 ? g : graph_->transition(T).state;
             };
+            // The point at t of a piece of a certified motion, recorded in the state: motions to and from it
+            // are pieces of that curve.
+            auto onPiece = [&](const MotionPiece &piece, const projection::PathProjection &curvePath) {
+                const double u = piece.begin + t * (piece.end - piece.begin);
+                Eigen::VectorXd q(configurationSpace().nq());
+                auto &tp = transitionProjector(*ws, piece.transition);
+                model::PathWalker walker(configurationSpace());
+                if (!walker.pointAt(curvePath.points, tp.pathProjector().curve(curvePath.points), u, q))
+                    return false;
+                configuration(state) = q;
+                label(piece.transition);
+                recordMotion(state, piece.from, piece.to, piece.transition, u);
+                return true;
+            };
             projection::PathProjection path;
-            {
-                // A piece of a recorded motion: the point of that motion's own curve, on its transition and leaf.
-                MotionPiece piece;
-                if (pieceCurve(from, to, *ws, piece, path))
-                {
-                    const double u = piece.begin + t * (piece.end - piece.begin);
-                    Eigen::VectorXd q(configurationSpace().nq());
-                    auto &tp = transitionProjector(*ws, piece.transition);
-                    model::PathWalker walker(configurationSpace());
-                    if (walker.pointAt(path.points, tp.pathProjector().curve(path.points), u, q))
-                    {
-                        configuration(state) = q;
-                        label(piece.transition);
-                        recordMotion(state, piece.from, piece.to, piece.transition, u);
-                        return;
-                    }
-                }
-            }
+            MotionPiece piece;
+            // A piece of a recorded motion: on that motion's own curve, transition and leaf.
+            if (pieceCurve(from, to, *ws, piece, path) && onPiece(piece, path))
+                return;
             // Copies: `state` may be `from` or `to` (OMPL allows overlapping arguments).
             const Eigen::VectorXd qf = configuration(from);
             const Eigen::VectorXd qt = configuration(to);
             const int fromGraphState = graphStateOf(from);
             int T = motionTransition(from, to);
-            const bool admitted = T >= 0;
-            if (T < 0 && fromGraphState >= 0)
+            bool reached = false, projected = false;
+            if (T >= 0)
+            {
+                // A motion that a transition admits and whose curve joins its ends: the whole of that
+                // curve, traversed from `from`.
+                if (ordinaryCurve(from, to, T, *ws, piece, path))
+                {
+                    if (onPiece(piece, path))
+                        return;
+                    configuration(state) = qf;  // a point of the curve that cannot be evaluated: no move
+                    label(T);
+                    clearMotion(state);
+                    return;
+                }
+                projected = true;  // `path`: the validated prefix from `from`
+            }
+            else if (fromGraphState >= 0)
             {
                 // No transition admits from → to: move toward `to` on the leaf of the first transition
                 // of from's state that `from` lies in (the state's loop, usually).
@@ -261,23 +319,20 @@ namespace ompl_manip
                 copyState(state, from);
                 return;
             }
-            const bool reached = motionPath(T, qf, qt, *ws, path);
+            if (!projected)
+                reached = motionPath(T, qf, qt, *ws, path);
+            // The motion does not join `to` (or no transition admits it): a point of the validated prefix
+            // from `from`, or `from` itself.
             auto out = configuration(state);
-            bool onCurve = false;
             if (path.points.empty())
                 out = qf;
             else
             {
                 auto &tp = transitionProjector(*ws, T);
-                onCurve = pointOnMotion(path.points, tp.pathProjector().curve(path.points), reached, qf, qt, t, out);
+                pointOnMotion(path.points, tp.pathProjector().curve(path.points), reached, qf, qt, t, out);
             }
             label(T);
-            // A point of a certified motion that a transition admits records it: motions to and from it
-            // are pieces of that curve.
-            if (onCurve && admitted)
-                recordMotion(state, qf, qt, T, t);
-            else
-                clearMotion(state);
+            clearMotion(state);
         }
 
         void GraphStateSpace::sanityChecks() const
@@ -416,20 +471,28 @@ namespace ompl_manip
             const int T = space_->motionTransition(s1, s2);
             if (T < 0)
                 return false;
-            const Eigen::VectorXd q1c = q1, q2c = q2;
-            const bool reached = space_->motionPath(T, q1, q2, *ws, path);
+            GraphStateSpace::MotionPiece whole;
+            if (space_->ordinaryCurve(s1, s2, T, *ws, whole, path))
+            {
+                // The curve joins s1 and s2: walked as the whole piece of itself, on the samples of its
+                // walk from the first of its two ends in lexicographic order (the same for s2 → s1).
+                auto &tp = space_->transitionProjector(*ws, T);
+                return space_->walkPiece(si_, path.points, tp.pathProjector().curve(path.points), whole.begin, whole.end,
+                                         s1, s2, lastValid, fraction, [&](ompl::base::State *st, double u) {
+                                             labelled(st, T);
+                                             space_->recordMotion(st, whole.from, whole.to, T, u);
+                                         });
+            }
+            // Not joined: refused; the last valid state of the validated prefix from s1.
             if (path.points.empty())
                 return false;
             auto &tp = space_->transitionProjector(*ws, T);
             return space_->walkMotion(
-                si_, path.points, reached, s1, lastValid, fraction,
+                si_, path.points, false, s1, lastValid, fraction,
                 [&tp](const std::vector<Eigen::VectorXd> &P) { return tp.pathProjector().curve(P); },
-                [&](ompl::base::State *st, double u) {
+                [&](ompl::base::State *st, double) {
                     labelled(st, T);
-                    if (reached)
-                        space_->recordMotion(st, q1c, q2c, T, u);
-                    else
-                        space_->clearMotion(st);
+                    space_->clearMotion(st);
                 });
         }
 

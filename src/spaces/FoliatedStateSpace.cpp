@@ -142,42 +142,88 @@ namespace ompl_manip
             auto *s = state->as<StateType>();
             model::PathWalker walker(*space_);
             projection::PathProjection path;
+            MotionPiece piece;
+            // A piece of a recorded motion, or a motion whose curve joins its ends (the whole of that
+            // curve): the point of that curve, recorded in the state.
+            if (pieceCurve(from, to, piece, path) || ordinaryCurve(from, to, piece, path))
             {
-                // A piece of a recorded motion: the point of that motion's own curve.
-                MotionPiece piece;
-                if (pieceCurve(from, to, piece, path))
-                {
-                    const double u = piece.begin + t * (piece.end - piece.begin);
-                    Eigen::VectorXd q(qf.size());
-                    auto p = projectors_->acquire();
-                    if (walker.pointAt(path.points, p->curve(path.points), u, q))
-                    {
-                        configuration(state) = q;
-                        s->graphState = graphState;
-                        s->leaf = leaf;
-                        s->transition = -1;
-                        recordMotion(state, piece.from, piece.to, -1, u);
-                        return;
-                    }
-                }
+                const double u = piece.begin + t * (piece.end - piece.begin);
+                Eigen::VectorXd q(qf.size());
+                auto p = projectors_->acquire();
+                const bool evaluated = walker.pointAt(path.points, p->curve(path.points), u, q);
+                configuration(state) = evaluated ? q : qf;
+                s->graphState = graphState;
+                s->leaf = leaf;
+                s->transition = -1;
+                if (evaluated)
+                    recordMotion(state, piece.from, piece.to, -1, u);
+                else
+                    clearMotion(state);
+                return;
             }
-            const bool reached = projectPath(qf, qt, path) && space_->distance(path.points.back(), qt) < 1e-6;
+            // The motion does not join `to`: a point of the validated prefix from `from`, or `from` itself.
             auto out = configuration(state);
-            bool onCurve = false;
             if (path.points.empty())
                 out = qf;  // `from` is off the leaf: no motion
             else
             {
                 auto p = projectors_->acquire();
-                onCurve = pointOnMotion(path.points, p->curve(path.points), reached, qf, qt, t, out);
+                pointOnMotion(path.points, p->curve(path.points), false, qf, qt, t, out);
             }
             s->graphState = graphState;
             s->leaf = leaf;
             s->transition = -1;
-            if (onCurve)
-                recordMotion(state, qf, qt, -1, t);
-            else
-                clearMotion(state);
+            clearMotion(state);
+        }
+
+        bool FoliatedStateSpace::canonicalOrder(const Eigen::Ref<const Eigen::VectorXd> &a,
+                                                const Eigen::Ref<const Eigen::VectorXd> &b)
+        {
+            for (Eigen::Index i = 0; i < a.size() && i < b.size(); ++i)
+                if (a[i] != b[i])
+                    return a[i] < b[i];
+            return true;
+        }
+
+        bool FoliatedStateSpace::motionCurve(const Eigen::Ref<const Eigen::VectorXd> &q1,
+                                             const Eigen::Ref<const Eigen::VectorXd> &q2, projection::PathProjection &path,
+                                             bool &reversed) const
+        {
+            const bool q1First = canonicalOrder(q1, q2);
+            const auto &c1 = q1First ? q1 : q2;
+            const auto &c2 = q1First ? q2 : q1;
+            reversed = !q1First;
+            projection::PathProjection fromFirst, fromSecond;
+            if (projectPath(c1, c2, fromFirst) && space_->distance(fromFirst.points.back(), c2) < 1e-6)
+            {
+                path = std::move(fromFirst);
+                return true;
+            }
+            if (projectPath(c2, c1, fromSecond) && space_->distance(fromSecond.points.back(), c1) < 1e-6)
+            {
+                std::reverse(fromSecond.points.begin(), fromSecond.points.end());
+                fromSecond.points.front() = c1;
+                path = std::move(fromSecond);
+                return true;
+            }
+            reversed = false;
+            path = std::move(q1First ? fromFirst : fromSecond);  // the validated prefix from q1
+            return false;
+        }
+
+        bool FoliatedStateSpace::ordinaryCurve(const ompl::base::State *s1, const ompl::base::State *s2,
+                                               MotionPiece &piece, projection::PathProjection &path) const
+        {
+            const auto q1 = configuration(s1);
+            const auto q2 = configuration(s2);
+            bool reversed = false;
+            const bool joined = motionCurve(q1, q2, path, reversed);
+            piece.from = reversed ? q2 : q1;
+            piece.to = reversed ? q1 : q2;
+            piece.transition = -1;
+            piece.begin = reversed ? 1.0 : 0.0;
+            piece.end = reversed ? 0.0 : 1.0;
+            return joined;
         }
 
         bool FoliatedStateSpace::pointOnMotion(const std::vector<Eigen::VectorXd> &P, const model::PathWalker::Curve &curve,
@@ -279,9 +325,9 @@ namespace ompl_manip
         bool FoliatedStateSpace::pieceCurve(const ompl::base::State *s1, const ompl::base::State *s2, MotionPiece &piece,
                                             projection::PathProjection &path) const
         {
-            if (!motionPiece(s1, s2, piece) || piece.transition != -1)
-                return false;
-            if (!projectPath(piece.from, piece.to, path) || space_->distance(path.points.back(), piece.to) >= 1e-6)
+            bool reversed = false;
+            if (!motionPiece(s1, s2, piece) || piece.transition != -1 ||
+                !motionCurve(piece.from, piece.to, path, reversed) || reversed)
                 return false;
             auto p = projectors_->acquire();
             const auto curve = p->curve(path.points);
@@ -435,8 +481,10 @@ namespace ompl_manip
                                            ompl::base::State *lastValid, double *fraction,
                                            const std::function<void(ompl::base::State *, double)> &label) const
         {
-            // On the samples of the whole motion's walk (a piece of a valid motion is valid when its end
-            // is), from s1's configuration to s2's.
+            // On the samples of the whole motion's walk (a piece of a valid motion is valid when its ends
+            // are), from s1's configuration to s2's. s1 is checked too, although OMPL lets a validator assume
+            // it valid: then s1 → s2 and s2 → s1 check the same samples and are accepted or refused together
+            // (OMPL's PathSimplifier checks s0 → s1 and may keep s1 → s0, s1 an interpolated state).
             model::PathWalker walker(*space_);
             model::WalkSettings settings;
             settings.step = si->getStateValidityCheckingResolution() * getMaximumExtent();
@@ -449,7 +497,7 @@ namespace ompl_manip
                     q = c;
                     return si->isValid(scratch);
                 },
-                model::WalkOrder::Prefix, settings, util::interruptRequested);
+                model::WalkOrder::Prefix, settings, util::interruptRequested, {}, true);
             freeState(scratch);
             const bool ok = r.valid();
             const double u = ok ? end : walker.parameterOf(P, r.segment, r.t);
@@ -531,26 +579,19 @@ namespace ompl_manip
                     return space_->interpolateSegment(P[i], P[i + 1], t, out);
                 };
             };
-            {
-                // A piece of a recorded motion: that piece of the motion's own curve.
-                FoliatedStateSpace::MotionPiece piece;
-                if (space_->pieceCurve(s1, s2, piece, path))
-                    return space_->walkPiece(si_, path.points, segments(path.points), piece.begin, piece.end, s1, s2,
-                                             lastValid, fraction, [&](ompl::base::State *st, double u) {
-                                                 space_->recordMotion(st, piece.from, piece.to, -1, u);
-                                             });
-            }
-            const bool reached = space_->projectPath(q1, q2, path) &&
-                                 space_->configurationSpace().distance(path.points.back(), q2) < 1e-6;
+            // A piece of a recorded motion, or a motion whose curve joins its ends (the whole of that curve,
+            // the same for s2 → s1): walked on the samples of the whole curve's walk.
+            FoliatedStateSpace::MotionPiece piece;
+            if (space_->pieceCurve(s1, s2, piece, path) || space_->ordinaryCurve(s1, s2, piece, path))
+                return space_->walkPiece(si_, path.points, segments(path.points), piece.begin, piece.end, s1, s2,
+                                         lastValid, fraction, [&](ompl::base::State *st, double u) {
+                                             space_->recordMotion(st, piece.from, piece.to, -1, u);
+                                         });
+            // Not joined: refused; the last valid state of the validated prefix from s1.
             if (path.points.empty())
                 return false;
-            return space_->walkMotion(si_, path.points, reached, s1, lastValid, fraction, segments,
-                                      [&](ompl::base::State *st, double u) {
-                                          if (reached)
-                                              space_->recordMotion(st, q1, q2, -1, u);
-                                          else
-                                              space_->clearMotion(st);
-                                      });
+            return space_->walkMotion(si_, path.points, false, s1, lastValid, fraction, segments,
+                                      [&](ompl::base::State *st, double) { space_->clearMotion(st); });
         }
 
         bool FoliatedMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const

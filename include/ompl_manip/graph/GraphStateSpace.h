@@ -70,16 +70,29 @@ namespace ompl_manip
             /** \brief Both configurations lie in the transition's state on one of its leaves. */
             bool admits(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
                         const Eigen::Ref<const Eigen::VectorXd> &q2, Workspace &ws) const;
-            /** \brief The certified projected path of the motion q1 → q2 along a transition (IPs from q1 to
-                q2): the projection of the straight path from q1, or the reverse of the one from q2 if
-                only that one is certified. Returns whether it reaches q2 (else the forward prefix). The
-                transition's projector in ws keeps the leaf of q1. */
+            /** \brief The certified curve of the motion between q1 and q2 along a transition, the same for
+                q1 → q2 and q2 → q1: of the two configurations, c1 is the first in lexicographic order
+                (FoliatedStateSpace::canonicalOrder) and c2 the other; the curve is the projection of the
+                straight path from c1 on c1's leaf, or, if only that one is certified, the reverse of the
+                projection from c2 on c2's leaf. When it joins them (the return value), `path` holds its IPs
+                from c1 to c2 and `reversed` says whether c1 is q2; otherwise `path` is the validated prefix
+                of the projection from q1 (reversed false). The transition's projector in ws keeps the leaf
+                of the curve in `path`. */
+            bool motionCurve(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
+                             const Eigen::Ref<const Eigen::VectorXd> &q2, Workspace &ws,
+                             projection::PathProjection &path, bool &reversed) const;
+            /** \brief motionCurve's IPs from q1 to q2 (the prefix from q1 if the curve does not join them). */
             bool motionPath(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
                             const Eigen::Ref<const Eigen::VectorXd> &q2, Workspace &ws,
                             projection::PathProjection &path) const;
+            /** \brief The motion s1 → s2 along `transition` as the whole of its own curve (motionCurve):
+                `piece` names that curve's ends (c1, c2) and s1's and s2's parameters on it (0 and 1, or 1 and
+                0); true iff the curve joins them. */
+            bool ordinaryCurve(const ompl::base::State *s1, const ompl::base::State *s2, int transition, Workspace &ws,
+                               MotionPiece &piece, projection::PathProjection &path) const;
 
             /** \brief When s1 → s2 is a piece of a motion recorded in s2 or s1 (FoliatedStateSpace::motionPiece)
-                whose transition admits its ends: that motion's certified curve (motionPath, reaching its end;
+                whose transition admits its ends: that motion's certified curve (motionCurve, joining its ends;
                 the transition's projector in ws keeps the motion's leaf) if it passes through s1 and s2 at
                 their parameters. False otherwise: the motion is then an ordinary one. */
             bool pieceCurve(const ompl::base::State *s1, const ompl::base::State *s2, Workspace &ws, MotionPiece &piece,
@@ -147,8 +160,9 @@ namespace ompl_manip
             unsigned int attempts_{10};
         };
 
-        /** \brief A motion is valid when a transition admits it (GraphStateSpace::admittingTransition),
-            its continuous projection reaches the target and the densified path is collision-free. */
+        /** \brief A motion is valid when a transition admits it (GraphStateSpace::motionTransition), its
+            curve (GraphStateSpace::motionCurve, the same both ways, or the piece of a recorded motion) joins
+            its ends and the densified path is collision-free, both ends included. */
         class GraphMotionValidator : public spaces::FoliatedMotionValidator
         {
         public:

@@ -112,6 +112,18 @@ namespace ompl_manip
             /** \brief Continuous projection of the straight path from → to (IPs in result). */
             bool projectPath(const Eigen::Ref<const Eigen::VectorXd> &from, const Eigen::Ref<const Eigen::VectorXd> &to,
                              projection::PathProjection &result) const;
+            /** \brief The certified curve of the motion between q1 and q2, the same for q1 → q2 and q2 → q1
+                (what OMPL's PathSimplifier assumes: it checks s0 → s1 and may keep s1 → s0): the projection of
+                the straight path from c1, the first of the two in canonicalOrder, or, if only that one is
+                certified, the reverse of the projection from c2, the other. When it joins them (the return
+                value), `path` holds its IPs from c1 to c2 and `reversed` says whether c1 is q2; otherwise
+                `path` is the validated prefix of the projection from q1 (reversed false). */
+            bool motionCurve(const Eigen::Ref<const Eigen::VectorXd> &q1, const Eigen::Ref<const Eigen::VectorXd> &q2,
+                             projection::PathProjection &path, bool &reversed) const;
+            /** \brief Lexicographic order of the coordinates (true if equal): which end of a motion its curve
+                starts from. */
+            static bool canonicalOrder(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b);
+
             /** \brief The point at parameter t of the projected segment between two consecutive IPs. */
             bool interpolateSegment(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
                                     double t, Eigen::Ref<Eigen::VectorXd> out) const;
@@ -154,8 +166,8 @@ namespace ompl_manip
             void clearMotion(ompl::base::State *state) const;
             /** \brief Walk the piece between the parameters `begin` and `end` (end < begin: backwards) of the curve
                 through P, from s1 to s2, on the samples the whole motion's walk takes
-                (model::PathWalker::walkPart): as walkMotion, the fraction being that of the piece; `label` gets
-                the last valid state and its parameter on the whole curve. */
+                (model::PathWalker::walkPart), s1 included: as walkMotion, the fraction being that of the piece;
+                `label` gets the last valid state and its parameter on the whole curve. */
             bool walkPiece(ompl::base::SpaceInformation *si, const std::vector<Eigen::VectorXd> &P,
                            const model::PathWalker::Curve &curve, double begin, double end, const ompl::base::State *s1,
                            const ompl::base::State *s2, ompl::base::State *lastValid, double *fraction,
@@ -184,6 +196,10 @@ namespace ompl_manip
             }
 
         private:
+            /** The motion s1 → s2 as the whole of its curve (motionCurve; piece: its ends c1, c2 and the
+                parameters of s1 and s2, 0 and 1 or 1 and 0); true iff the curve joins them. */
+            bool ordinaryCurve(const ompl::base::State *s1, const ompl::base::State *s2, MotionPiece &piece,
+                               projection::PathProjection &path) const;
             /** The certified curve of the recorded motion of `piece` on this leaf, through s1 and s2. */
             bool pieceCurve(const ompl::base::State *s1, const ompl::base::State *s2, MotionPiece &piece,
                             projection::PathProjection &path) const;
@@ -215,8 +231,9 @@ namespace ompl_manip
             unsigned int attempts_{10};
         };
 
-        /** \brief A motion is valid when its continuous projection reaches the target and every point
-            of the densified projected path (at the validity-checking resolution) is valid. */
+        /** \brief A motion is valid when its curve (FoliatedStateSpace::motionCurve, the same both ways, or
+            the piece of a recorded motion) joins its ends and every sample of it at the validity-checking
+            resolution is valid, both ends included: s1 → s2 and s2 → s1 are accepted or refused together. */
         class FoliatedMotionValidator : public ompl::base::MotionValidator
         {
         public:

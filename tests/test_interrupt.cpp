@@ -7,10 +7,12 @@
  *    validator refuses a valid motion;
  *  - Interruptible<RRTConnect>: once its condition holds (here: after K interpolations, counted by
  *    the space — no clock), no later interpolation moves and no motion is accepted, so RRTConnect's
- *    connect loop, which does not poll the condition, ends; stock RRTConnect keeps extending.
+ *    connect loop, which does not poll the condition, ends; stock RRTConnect keeps extending;
+ *    ContinuousRRT opens the same scope itself.
  * Nothing here measures time.
  */
 #include <ompl_manip/constraints/Functions.h>
+#include <ompl_manip/planners/ContinuousRRT.h>
 #include <ompl_manip/planners/Interruptible.h>
 #include <ompl_manip/projection/PathProjector.h>
 #include <ompl_manip/spaces/FoliatedStateSpace.h>
@@ -232,4 +234,40 @@ TEST(Interruptible, RRTConnectStopsExtendingOnceItsConditionHolds)
             else
                 std::cout << "[ stock  ] K = " << K << ": " << space->movedAfter.load() << " interpolations moved, " << validator->acceptedAfter.load() << " motions accepted after the condition held" << std::endl;
         }
+}
+
+/* ContinuousRRT opens the same scope in its solve(): once its condition holds (after K interpolations),
+   the extension in flight is refused rather than finished. */
+TEST(Interruptible, ContinuousRRTAcceptsNoMotionOnceItsConditionHolds)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    for (const int K : {3, 10, 40, 120})
+    {
+        SCOPED_TRACE("K = " + std::to_string(K));
+        auto space = std::make_shared<CountingSpace>(cube(), bowlConstraint());
+        auto stopped = [s = space.get(), K]() { return s->calls >= K; };
+        space->stopped = stopped;
+        auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+        si->setStateValidityChecker([space](const ompl::base::State *st) {
+            const auto q = space->configuration(st);
+            return std::abs(q[0]) > 0.1 || q[1] > 1.2;
+        });
+        si->setStateValidityCheckingResolution(0.005);
+        auto validator = std::make_shared<CountingValidator>(si.get(), stopped);
+        si->setMotionValidator(validator);
+        si->setup();
+        auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+        ompl::base::ScopedState<> start(space), goal(space);
+        space->setConfiguration(start.get(), onBowl(-1.5, -0.5));
+        space->setConfiguration(goal.get(), onBowl(1.5, -0.5));
+        pdef->setStartAndGoalStates(start, goal);
+        auto planner = std::make_shared<planners::ContinuousRRT>(si);
+        planner->setRange(0.05);
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        planner->solve(ompl::base::PlannerTerminationCondition(stopped));
+        ASSERT_GE(space->calls.load(), K);
+        EXPECT_EQ(validator->acceptedAfter.load(), 0) << "a motion was accepted after the condition held";
+        EXPECT_EQ(space->movedAfter.load(), 0) << "an interpolation moved after the condition held";
+    }
 }

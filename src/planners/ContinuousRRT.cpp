@@ -1,5 +1,7 @@
 #include "ompl_manip/planners/ContinuousRRT.h"
 
+#include "ompl_manip/util/Interrupt.h"
+
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/config/SelfConfig.h>
@@ -100,6 +102,9 @@ namespace ompl_manip
 
         ompl::base::PlannerStatus ContinuousRRT::solve(const ompl::base::PlannerTerminationCondition &ptc)
         {
+            // The space's projections and motion walks stop when the time is up (util/Interrupt.h): one
+            // extension or connection is then refused instead of finished.
+            util::InterruptScope interrupt([&ptc]() { return ptc(); });
             checkValidity();
             auto *goal = dynamic_cast<ompl::base::GoalSampleableRegion *>(pdef_->getGoal().get());
             if (!goal)

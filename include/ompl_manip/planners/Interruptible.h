@@ -10,7 +10,8 @@
  *
  *     auto planner = std::make_shared<ompl_manip::planners::Interruptible<ompl::geometric::RRTConnect>>(si);
  *
- * MRRT and ContinuousRRT hand their condition to their projectors themselves and need no wrapper.
+ * MRRT hands its condition to its projectors and walks itself, ContinuousRRT opens the same scope
+ * in its solve(): neither needs the wrapper.
  * Calls that P makes from threads of its own are not covered (the scope lives on the thread that
  * calls solve()).
  */

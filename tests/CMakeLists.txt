@@ -31,6 +31,7 @@ function(ompl_manip_add_test NAME)
   endif()
   add_executable(${NAME} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${NAME} PRIVATE ompl_manip GTest::gtest_main GTest::gmock)
+  target_include_directories(${NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)  # PollBudget.h
   # ompl_manip already exports this definition publicly; repeating the identical value
   # keeps the suites usable if that ever changes (CMake drops the duplicate).
   target_compile_definitions(${NAME} PRIVATE OMPL_MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

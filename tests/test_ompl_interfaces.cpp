@@ -13,6 +13,8 @@
  * RRTConnect baseline on the whole-graph space returns, and the space's projections stop once an
  * interrupt (planners::Interruptible's) holds.
  */
+#include "PollBudget.h"
+
 #include <ompl_manip/planners/MRRT.h>
 #include <ompl_manip/tools/Scenario.h>
 #include <ompl_manip/util/Interrupt.h>
@@ -37,10 +39,13 @@ namespace
 {
     // Planning is about ten times slower under AddressSanitizer (./run test's second pass).
 #if defined(__SANITIZE_ADDRESS__)
-    constexpr double kSolveLimit = 60.0, kSlowdown = 10.0;
+    constexpr double kSlowdown = 10.0;
 #else
-    constexpr double kSolveLimit = 10.0, kSlowdown = 1.0;
+    constexpr double kSlowdown = 1.0;
 #endif
+    // MRRT's budget per solve: polls of its termination condition, not seconds (PollBudget.h), so
+    // that which runs solve is the same on every machine and under any load.
+    constexpr std::size_t kPollBudget = 2000000;
     const std::string kMainScenario = std::string(OMPL_MANIP_SOURCE_DIR) + "/benchmarks/scenarios/ur5_ball_in_box.yaml";
 
     struct Solved
@@ -49,7 +54,7 @@ namespace
         std::shared_ptr<planners::MRRT> mrrt;
     };
 
-    Solved solve(tools::ScenarioWorld &world, affordance::Guidance guidance, double seconds, std::uint_fast32_t seed = 1)
+    Solved solve(tools::ScenarioWorld &world, affordance::Guidance guidance, std::uint_fast32_t seed = 1)
     {
         const tools::ManipulationProblem problem = world.problem(guidance);
         Solved s;
@@ -60,7 +65,7 @@ namespace
         s.mrrt->setLocalSeed(seed);  // reproducible whatever ran before in the process
         s.ss->setPlanner(s.mrrt);
         s.ss->setup();
-        s.ss->solve(seconds);
+        s.ss->solve(ompl_manip_tests::pollBudget(kPollBudget));
         return s;
     }
 
@@ -126,7 +131,7 @@ TEST_P(OmplInterfaces, SolutionInterpolatedCheckedAndSimplifiedStaysSound)
     for (int run = 0; run < 6 && solved < wanted; ++run)
     {
         SCOPED_TRACE("run " + std::to_string(run));
-        Solved s = solve(world, GetParam(), kSolveLimit, 7001u + static_cast<std::uint_fast32_t>(run));
+        Solved s = solve(world, GetParam(), 7001u + static_cast<std::uint_fast32_t>(run));
         if (!s.ss->haveExactSolutionPath())
             continue;
         ++solved;
@@ -160,6 +165,9 @@ TEST_P(OmplInterfaces, SolutionInterpolatedCheckedAndSimplifiedStaysSound)
         // checking them: those pieces are pieces of the certified curves they were cut from.
         auto expectSimplifiedSound = [&](const ompl::geometric::PathGeometric &p, const std::string &what) {
             EXPECT_TRUE(p.check()) << what << ": check()";
+            ompl::geometric::PathGeometric reversed(p);
+            reversed.reverse();
+            EXPECT_TRUE(reversed.check()) << what << ", reversed: check()";
             ompl::geometric::PathGeometric densified(p);
             densified.interpolate(static_cast<unsigned int>(
                 std::max(60.0 * static_cast<double>(p.getStateCount()), 2.0 * p.length() / resolution)));
@@ -232,7 +240,7 @@ TEST(OmplInterfacesSimplify, ShortcutKeptInTheReverseDirectionPassesCheck)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
-    Solved s = solve(world, affordance::Guidance::Waypoints, kSolveLimit, 7011u);
+    Solved s = solve(world, affordance::Guidance::Waypoints, 7011u);
     ASSERT_TRUE(s.ss->haveExactSolutionPath());
     const auto si = s.ss->getSpaceInformation();
     ompl::geometric::PathGeometric p(s.ss->getSolutionPath());
@@ -251,7 +259,7 @@ TEST(OmplInterfacesInterpolate, SameArgumentsSameState)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
-    Solved s = solve(world, affordance::Guidance::Waypoints, kSolveLimit);
+    Solved s = solve(world, affordance::Guidance::Waypoints);
     ASSERT_TRUE(s.ss->haveExactSolutionPath());
     const auto si = s.ss->getSpaceInformation();
     const auto &path = s.ss->getSolutionPath();
@@ -280,7 +288,7 @@ TEST(OmplInterfacesSubMotions, PiecesOfAMotionFollowItsCertifiedCurve)
     for (const auto guidance : {affordance::Guidance::Waypoints, affordance::Guidance::None})
     {
         SCOPED_TRACE(affordance::guidanceName(guidance));
-        Solved s = solve(world, guidance, kSolveLimit, 7003u);
+        Solved s = solve(world, guidance, 7003u);
         ASSERT_TRUE(s.ss->haveExactSolutionPath());
         const auto si = s.ss->getSpaceInformation();
         const auto &space = *si->getStateSpace();
@@ -301,6 +309,13 @@ TEST(OmplInterfacesSubMotions, PiecesOfAMotionFollowItsCertifiedCurve)
                 continue;
             ++edges;
             SCOPED_TRACE("edge " + std::to_string(i));
+            // One curve both ways: OMPL's simplifier checks s0 → s1 and may keep s1 → s0.
+            EXPECT_EQ(si->checkMotion(b, a), si->checkMotion(a, b));
+            for (const double t : {0.3, 0.75})
+            {
+                space.interpolate(b, a, t, x);
+                EXPECT_TRUE(same(a, b, 1.0 - t, x)) << "b → a at " << t;
+            }
             for (const double t : {0.25, 0.5, 0.8})
             {
                 space.interpolate(a, b, t, piece);
@@ -356,6 +371,37 @@ TEST(OmplInterfacesBaseline, RRTConnectOnTheGraphSpaceReturns)
     if (ss->haveExactSolutionPath())
     {
         EXPECT_TRUE(ss->getSolutionPath().check());
+    }
+}
+
+/* Two cases a probe over 46 solutions found failing check() once pieces followed their curves (690
+   simplifier runs, each case the only failure of its kind): simplifyMax on the `states` graph kept the
+   reverse of a shortcut it had checked, another curve while motions were projected from their first
+   state; three shortcutPath calls on the way-point graph kept as the start of a reversed shortcut an
+   interpolated state in collision (between two samples of the motion it was cut from), which the motion
+   validator did not check. Motions now have one curve both ways and their start is checked. The
+   planner's solutions have changed since the probe (the seeds no longer give those paths); the same
+   simplifier calls run on solutions of seeds that solve quickly under the poll budget. */
+TEST(OmplInterfacesSubMotions, SimplifierCasesThatKeptUncheckedMotions)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    tools::ScenarioWorld world(tools::loadScenario(kMainScenario));
+    {
+        Solved s = solve(world, affordance::Guidance::States, 1u);
+        ASSERT_TRUE(s.ss->haveExactSolutionPath());
+        SeededSimplifier simplifier(s.ss->getSpaceInformation(), 4u);
+        ompl::geometric::PathGeometric p(s.ss->getSolutionPath());
+        simplifier.simplifyMax(p);
+        EXPECT_TRUE(p.check()) << "states graph, simplifyMax";
+    }
+    {
+        Solved s = solve(world, affordance::Guidance::Waypoints, 4u);
+        ASSERT_TRUE(s.ss->haveExactSolutionPath());
+        SeededSimplifier simplifier(s.ss->getSpaceInformation(), 402u);
+        ompl::geometric::PathGeometric p(s.ss->getSolutionPath());
+        for (int k = 0; k < 3; ++k)
+            simplifier.shortcutPath(p);
+        EXPECT_TRUE(p.check()) << "way-point graph, shortcutPath three times";
     }
 }
 

@@ -12,6 +12,7 @@
  *  - Mutations: a valid path corrupted in one way each must be reported, the unmodified one not.
  */
 #include "PathChecker.h"
+#include "PollBudget.h"
 
 #include <ompl_manip/collision/CollisionChecker.h>
 #include <ompl_manip/planners/MRRT.h>
@@ -53,16 +54,12 @@ namespace
         return std::string(OMPL_MANIP_SOURCE_DIR) + "/benchmarks/scenarios/" + name;
     }
 
-    /** Densification of the written path (configuration-space distance), and the per-solve limit: 10 s,
-        twelve times that under AddressSanitizer (./run test's second pass), which slows planning about
-        ten-fold (pick-and-place on the "states" graph, seed 4: 2.1 s in Release, 22.5 s under ASan, both
-        alone on this project's 2-core machine; seed 6 about 2 s, the other runs below 0.1-1 s in Release). */
+    /** Densification of the written path (configuration-space distance), and the per-solve budget:
+        two million polls of the termination condition (PollBudget.h; about 10-15 s of planning on
+        pick-and-place in Release on this project's 2-core machine, ten times that under
+        AddressSanitizer), so that which runs solve does not depend on the machine or its load. */
     constexpr double kStep = 0.005;
-#if defined(__SANITIZE_ADDRESS__)
-    constexpr double kTimeLimit = 120.0;
-#else
-    constexpr double kTimeLimit = 10.0;
-#endif
+    constexpr std::size_t kPollBudget = 2000000;
 
     struct Planned
     {
@@ -103,7 +100,7 @@ namespace
             ss->clear();
             if (mrrt)
                 mrrt->setLocalSeed(seed + 1000u * attempt);
-            const ompl::base::PlannerStatus status = ss->solve(kTimeLimit);
+            const ompl::base::PlannerStatus status = ss->solve(ompl_manip_tests::pollBudget(kPollBudget));
             p.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION && ss->haveExactSolutionPath();
         }
         p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -425,7 +422,7 @@ TEST_P(PlannedPath, ManipulationPathJsonPassesTheChecker)
 {
     const auto [scenario, guidance, seed] = GetParam();
     const Planned p = plan(scenario, guidance, seed);
-    ASSERT_TRUE(p.solved) << "no exact solution in " << kTimeLimit << " s";
+    ASSERT_TRUE(p.solved) << "no exact solution within " << kPollBudget << " polls of the termination condition";
     const pc::World checker(scenarioFile(scenario));
     const std::vector<pc::PathState> states = pc::readPathJson(p.json);
     const pc::CheckReport r = checker.check(states);
@@ -444,7 +441,7 @@ TEST_P(PlannedPath, InterpolatedOmplSolutionPassesTheChecker)
 {
     const auto [scenario, guidance, seed] = GetParam();
     const Planned p = plan(scenario, guidance, seed);
-    ASSERT_TRUE(p.solved) << "no exact solution in " << kTimeLimit << " s";
+    ASSERT_TRUE(p.solved) << "no exact solution within " << kPollBudget << " polls of the termination condition";
     ASSERT_GT(p.ompl.size(), p.omplStatesBefore);
     const pc::World checker(scenarioFile(scenario));
     const pc::CheckReport r = checker.check(p.ompl);
@@ -462,17 +459,19 @@ TEST_P(PlannedPath, InterpolatedOmplSolutionPassesTheChecker)
     EXPECT_TRUE(r.ok) << r.message << "\n" << p.summary;
 }
 
-// Two seeds per scenario and guidance, among those that solve within a few seconds on this
-// project's shared 2-core machine (seeds 1-6 tried): pick-and-place on the "states" graph times out
-// at 10 s for seeds 1, 2, 3 and 5, the main scenario on "states" for seed 4. A run that does not solve
-// has no path to check and fails on its ASSERT (the planner's, not the checker's, limitation).
+// Two seeds per scenario and guidance. Pick-and-place on the "states" graph solves about 4 runs in
+// 10 of 10 s (`ompl-manip benchmark`); under the poll budget, seeds 1-10 were tried and 3 and 10 solve
+// at their first attempt (1, 4, 8 and 9 at a later one, 6 and 7 at none). Which seeds solve is
+// deterministic, so a change of the planner that changes it shows here on every machine. A run that
+// does not solve has no path to check and fails on its ASSERT (the planner's, not the checker's,
+// limitation).
 std::vector<PlanParam> plannedRuns()
 {
     using G = affordance::Guidance;
-    return {{kMainScenario, G::None, 1u},     {kMainScenario, G::None, 2u},     {kMainScenario, G::States, 1u},
+    return {{kMainScenario, G::None, 3u},     {kMainScenario, G::None, 4u},     {kMainScenario, G::States, 1u},
             {kMainScenario, G::States, 3u},   {kMainScenario, G::Waypoints, 1u}, {kMainScenario, G::Waypoints, 2u},
-            {kPickAndPlace, G::None, 1u},     {kPickAndPlace, G::None, 3u},     {kPickAndPlace, G::States, 4u},
-            {kPickAndPlace, G::States, 6u},   {kPickAndPlace, G::Waypoints, 1u}, {kPickAndPlace, G::Waypoints, 2u}};
+            {kPickAndPlace, G::None, 1u},     {kPickAndPlace, G::None, 3u},     {kPickAndPlace, G::States, 3u},
+            {kPickAndPlace, G::States, 10u},   {kPickAndPlace, G::Waypoints, 1u}, {kPickAndPlace, G::Waypoints, 2u}};
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -27,8 +27,11 @@ if(OMPL_MANIP_KEEP_ASSERTS)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(OMPL_MANIP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow: GCC's -fsanitize=undefined leaves it out (a double out of an integer's
+  # range converted to it, e.g. a step count, is undefined behaviour we want reported).
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 find_package(ompl REQUIRED)

@@ -74,8 +74,10 @@ ompl_manip_add_test(test_projectors test_projectors.cpp)
 # RRTConnect on the planar chains of benchmarks/problems/ChainMazeProblems.h); each test fails if
 # it runs longer than 120 s (its own watchdog gives up on a call after 20 s)
 ompl_manip_add_test(test_hang_regressions NO_SANITIZER TIMEOUT 120 test_hang_regressions.cpp
-  ${PROJECT_SOURCE_DIR}/benchmarks/problems/ChainMazeProblems.cpp)
+  ${PROJECT_SOURCE_DIR}/benchmarks/problems/ChainMazeProblems.cpp
+  ${PROJECT_SOURCE_DIR}/benchmarks/problems/ConstrainedProblems.cpp)
 target_include_directories(test_hang_regressions PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/problems)
+target_link_libraries(test_hang_regressions PRIVATE ompl_manip_demo_scenes)  # for ConstrainedProblems.cpp
 
 # graph layer: Graph of Constraint, GraphStateSpace, Manipulation-RRT
 ompl_manip_add_test(test_constraint_graph test_constraint_graph.cpp)

@@ -85,37 +85,6 @@ namespace ompl_manip
             };
         }  // namespace
 
-        PlanarChainTipConstraint::PlanarChainTipConstraint(std::vector<double> lengths, double height)
-          : ob::Constraint(static_cast<unsigned int>(lengths.size()), 1), lengths_(std::move(lengths)), height_(height)
-        {
-        }
-
-        void PlanarChainTipConstraint::function(const Eigen::Ref<const Eigen::VectorXd> &x,
-                                                Eigen::Ref<Eigen::VectorXd> out) const
-        {
-            double phi = 0.0, y = 0.0;
-            for (std::size_t k = 0; k < lengths_.size(); ++k)
-            {
-                phi += x[static_cast<Eigen::Index>(k)];
-                y += lengths_[k] * std::sin(phi);
-            }
-            out[0] = y - height_;
-        }
-
-        void PlanarChainTipConstraint::jacobian(const Eigen::Ref<const Eigen::VectorXd> &x,
-                                                Eigen::Ref<Eigen::MatrixXd> out) const
-        {
-            // ∂y/∂θ_j = Σ_{k ≥ j} l_k cos φ_k, summed from the tip down.
-            const Eigen::Index n = static_cast<Eigen::Index>(lengths_.size());
-            double phi = x.sum(), sum = 0.0;
-            for (Eigen::Index k = n - 1; k >= 0; --k)
-            {
-                sum += lengths_[static_cast<std::size_t>(k)] * std::cos(phi);
-                out(0, k) = sum;
-                phi -= x[k];
-            }
-        }
-
         void ChainMaze::joints(const Eigen::Ref<const Eigen::VectorXd> &theta, std::vector<Eigen::Vector2d> &out) const
         {
             out.assign(lengths.size() + 1, Eigen::Vector2d::Zero());

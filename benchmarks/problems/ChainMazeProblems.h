@@ -43,18 +43,8 @@ namespace ompl_manip
 {
     namespace benchmarks
     {
-        /** \brief The tip of a planar serial chain (base at the origin) on the line y = height. */
-        class PlanarChainTipConstraint : public ompl::base::Constraint
-        {
-        public:
-            PlanarChainTipConstraint(std::vector<double> lengths, double height);
-            void function(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> out) const override;
-            void jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> out) const override;
-
-        private:
-            std::vector<double> lengths_;
-            double height_;
-        };
+        /** \brief The chain's constraint: its tip on the line y = height (ConstrainedProblems.h). */
+        using PlanarChainTipConstraint = ChainTipOnLineConstraint;
 
         /** \brief An axis-aligned rectangle [x0, x1] × [y0, y1]. */
         struct Rectangle

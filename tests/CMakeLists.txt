@@ -111,3 +111,5 @@ ompl_manip_add_test(test_path_checker test_path_checker.cpp)
 target_link_libraries(test_path_checker PRIVATE ompl_manip_path_checker)
 # util::InterruptScope, the projectors and spaces under it, planners::Interruptible
 ompl_manip_add_test(test_interrupt test_interrupt.cpp)
+# collision layer, bad input: malformed meshes, scales, primitive sizes, COLLADA node graphs
+ompl_manip_add_test(test_mesh_validation test_mesh_validation.cpp)

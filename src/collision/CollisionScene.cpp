@@ -8,6 +8,9 @@
 
 #include <tinyxml2.h>
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
@@ -21,6 +24,32 @@ namespace ompl_manip
             {
                 return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
             }
+
+            /* The shortest decimal form that reads back as the same double. */
+            std::string num(double x)
+            {
+                char buffer[40];
+                for (int precision = 6; precision <= 17; ++precision)
+                {
+                    std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
+                    if (!std::isfinite(x) || std::strtod(buffer, nullptr) == x)
+                        break;
+                }
+                return buffer;
+            }
+
+            std::string triple(const Eigen::Vector3d &v)
+            {
+                return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
+            }
+
+            /* A primitive's size: finite and in the physical range of meshes (MeshLoader.h). */
+            void checkSize(const std::string &where, const char *what, double value)
+            {
+                if (!(std::isfinite(value) && value >= kMinPrimitiveSize && value <= kMaxPrimitiveSize))
+                    throw std::runtime_error(where + what + " = " + num(value) + " is not a length in [" +
+                                             num(kMinPrimitiveSize) + ", " + num(kMaxPrimitiveSize) + "] m");
+            }
         }  // namespace
 
         CollisionScene::CollisionScene(model::DeviceConstPtr device) : device_(std::move(device))
@@ -31,40 +60,51 @@ namespace ompl_manip
             std::map<std::pair<std::string, std::vector<double>>, std::shared_ptr<fcl::CollisionGeometryd>> meshes;
             const auto &links = device_->links();
             for (std::size_t l = 0; l < links.size(); ++l)
-                for (const auto &spec : links[l].collisions)
+                for (std::size_t k = 0; k < links[l].collisions.size(); ++k)
                 {
+                    const auto &spec = links[l].collisions[k];
+                    const std::string where = "URDF '" + spec.sourceFile + "', link '" + links[l].name + "', <collision> " +
+                                              std::to_string(k + 1) + " of " +
+                                              std::to_string(links[l].collisions.size()) + ": ";
                     CollisionGeometry g;
                     g.link = static_cast<int>(l);
                     g.placement = spec.origin;
+                    if (!spec.origin.p.allFinite() || !spec.origin.R.allFinite())
+                        throw std::runtime_error(where + "<origin> is not finite (xyz " + triple(spec.origin.p) + ")");
                     switch (spec.type)
                     {
                         case model::GeometrySpec::Type::Box:
+                            checkSize(where, "<box size> x", spec.size.x());
+                            checkSize(where, "<box size> y", spec.size.y());
+                            checkSize(where, "<box size> z", spec.size.z());
                             g.geometry = std::make_shared<fcl::Boxd>(spec.size.x(), spec.size.y(), spec.size.z());
                             break;
                         case model::GeometrySpec::Type::Cylinder:
+                            checkSize(where, "<cylinder radius>", spec.size.x());
+                            checkSize(where, "<cylinder length>", spec.size.y());
                             g.geometry = std::make_shared<fcl::Cylinderd>(spec.size.x(), spec.size.y());
                             break;
                         case model::GeometrySpec::Type::Sphere:
+                            checkSize(where, "<sphere radius>", spec.size.x());
                             g.geometry = std::make_shared<fcl::Sphered>(spec.size.x());
                             break;
                         case model::GeometrySpec::Type::Mesh:
                         {
-                            auto key = std::make_pair(spec.meshFile,
-                                                      std::vector<double>{spec.scale.x(), spec.scale.y(), spec.scale.z()});
-                            auto it = meshes.find(key);
-                            if (it == meshes.end())
+                            try
                             {
-                                try
-                                {
+                                // Before the scale becomes a key: a NaN would break the map's ordering.
+                                validateMeshScale(spec.meshFile, spec.scale);
+                                auto key = std::make_pair(
+                                    spec.meshFile, std::vector<double>{spec.scale.x(), spec.scale.y(), spec.scale.z()});
+                                auto it = meshes.find(key);
+                                if (it == meshes.end())
                                     it = meshes.emplace(key, loadMeshModel(spec.meshFile, spec.scale)).first;
-                                }
-                                catch (const std::exception &e)
-                                {
-                                    throw std::runtime_error("URDF '" + spec.sourceFile + "', link '" + links[l].name +
-                                                             "' <collision>: " + e.what());
-                                }
+                                g.geometry = it->second;
                             }
-                            g.geometry = it->second;
+                            catch (const std::exception &e)
+                            {
+                                throw std::runtime_error(where + e.what());
+                            }
                             break;
                         }
                     }

@@ -7,6 +7,12 @@
  * rigidly attached), adjacent links (one joint with degrees of freedom
  * between them), and pairs disabled by the user or by SRDF
  * <disable_collisions>. A CollisionChecker (one per thread) runs the queries.
+ *
+ * Geometry is validated when the scene is built (std::runtime_error naming the URDF file, the
+ * link, which <collision> of the link and the value): every primitive size (box sides, cylinder
+ * radius and length, sphere radius) finite and in [kMinPrimitiveSize, kMaxPrimitiveSize]
+ * = [1e-6, 1e3] m; every <origin> finite; meshes as documented in MeshLoader.h (scale, vertices,
+ * node transforms, extent, assimp's warnings, COLLADA node graphs).
  */
 #ifndef OMPL_MANIP_COLLISION_COLLISION_SCENE_
 #define OMPL_MANIP_COLLISION_COLLISION_SCENE_
@@ -27,6 +33,11 @@ namespace ompl_manip
 {
     namespace collision
     {
+        /** \brief Smallest size of a URDF primitive (box side, radius, length), in m. */
+        constexpr double kMinPrimitiveSize = 1e-6;
+        /** \brief Largest size of a URDF primitive, in m. */
+        constexpr double kMaxPrimitiveSize = 1e3;
+
         OMPL_CLASS_FORWARD(CollisionScene);
         using CollisionSceneConstPtr = std::shared_ptr<const CollisionScene>;
 
@@ -52,7 +63,8 @@ namespace ompl_manip
         {
         public:
             /** \brief Build the geometry of every link of the device (meshes through assimp). Throws
-                std::runtime_error naming the URDF file and mesh when a mesh cannot be read. */
+                std::runtime_error naming the URDF file, link, <collision> and value when a mesh
+                cannot be read or a size, scale or placement is out of the ranges above. */
             explicit CollisionScene(model::DeviceConstPtr device);
 
             const model::DeviceConstPtr &device() const

@@ -151,12 +151,13 @@ namespace ompl_manip
                     throw std::runtime_error(text);
                 }
 
-                /* Every message, for the reason of a failed import. */
-                std::string all() const
+                /* The reason of a failed import, then every other message. */
+                std::string reason(const std::string &importerError) const
                 {
-                    std::string text;
+                    std::string text = importerError;
                     for (const auto &m : errors_)
-                        text += "; assimp error: " + m;
+                        if (m != importerError)
+                            text += "; assimp error: " + m;
                     for (const auto &m : messages_)
                         text += "; assimp warning: " + m;
                     return text;
@@ -510,15 +511,15 @@ namespace ompl_manip
             // keep the file's units and axes (a COLLADA <up_axis> is honoured by the root transform).
             const aiScene *scene = importer.ReadFile(file, 0);
             if (!scene || !scene->mRootNode)
-                throw std::runtime_error("mesh '" + file + "': assimp cannot read it: " + importer.GetErrorString() +
-                                         log.all());
+                throw std::runtime_error("mesh '" + file + "': assimp cannot read it: " +
+                                         log.reason(importer.GetErrorString()));
             log.check(file, "reading");
             checkVertices(file, scene);
             scene = importer.ApplyPostProcessing(aiProcess_ValidateDataStructure | aiProcess_Triangulate |
                                                  aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
             if (!scene || !scene->mRootNode)
                 throw std::runtime_error("mesh '" + file + "': assimp's post-processing refused it: " +
-                                         importer.GetErrorString() + log.all());
+                                         log.reason(importer.GetErrorString()));
             log.check(file, "post-processing");
             return collect(file, scene, scale);
         }

@@ -64,6 +64,44 @@ namespace ompl_manip
                 setup();
         }
 
+        std::vector<std::pair<std::string, double>> MRRT::parseTransitionWeights(const std::string &spec,
+                                                                               const std::string &who,
+                                                                               const graph::ConstraintGraph *graph)
+        {
+            // "name=w;name=w"
+            std::vector<std::pair<std::string, double>> out;
+            std::stringstream ss(spec);
+            std::string item;
+            while (std::getline(ss, item, ';'))
+            {
+                if (item.find_first_not_of(" \t") == std::string::npos)
+                    continue;
+                const auto eq = item.rfind('=');
+                if (eq == std::string::npos)
+                    throw ompl::Exception(who + ": transition_weights item '" + item + "' is not name=weight");
+                const std::string name = item.substr(0, eq);
+                if (graph && graph->findTransition(name) < 0)
+                    throw ompl::Exception(who + ": transition_weights names an unknown transition '" + name + "'");
+                double w = -1.0;
+                const std::string text = item.substr(eq + 1);
+                try
+                {
+                    std::size_t used = 0;
+                    w = std::stod(text, &used);
+                    if (text.find_first_not_of(" \t", used) != std::string::npos)
+                        w = -1.0;  // trailing characters: "1.5x"
+                }
+                catch (const std::exception &)
+                {
+                }
+                if (!(w >= 0.0) || !std::isfinite(w))
+                    throw ompl::Exception(who + ": transition_weights gives '" + name + "' the weight '" + text +
+                                          "' (expected a finite number >= 0)");
+                out.emplace_back(name, w);
+            }
+            return out;
+        }
+
         void MRRT::setup()
         {
             Planner::setup();
@@ -76,33 +114,8 @@ namespace ompl_manip
             weights_.assign(g.transitionCount(), 0.0);
             for (std::size_t t = 0; t < g.transitionCount(); ++t)
                 weights_[t] = g.transition(static_cast<int>(t)).weight;
-            // "name=w;name=w"
-            std::stringstream ss(weightSpec_);
-            std::string item;
-            while (std::getline(ss, item, ';'))
-            {
-                if (item.find_first_not_of(" \t") == std::string::npos)
-                    continue;
-                const auto eq = item.rfind('=');
-                if (eq == std::string::npos)
-                    throw ompl::Exception(getName() + ": transition_weights item '" + item + "' is not name=weight");
-                const std::string name = item.substr(0, eq);
-                const int t = g.findTransition(name);
-                if (t < 0)
-                    throw ompl::Exception(getName() + ": transition_weights names an unknown transition '" + name + "'");
-                double w = -1.0;
-                try
-                {
-                    w = std::stod(item.substr(eq + 1));
-                }
-                catch (const std::exception &)
-                {
-                }
-                if (!(w >= 0.0) || !std::isfinite(w))
-                    throw ompl::Exception(getName() + ": transition_weights gives '" + name + "' the weight '" +
-                                          item.substr(eq + 1) + "' (expected a finite number >= 0)");
-                weights_[static_cast<std::size_t>(t)] = w;
-            }
+            for (const auto &item : parseTransitionWeights(weightSpec_, getName(), &g))
+                weights_[static_cast<std::size_t>(g.findTransition(item.first))] = item.second;
             tracked_.clear();
             for (std::size_t t = 0; t < g.transitionCount(); ++t)
             {

@@ -227,7 +227,18 @@ namespace ompl_manip
             std::ostream &messages = options_.progress ? *options_.progress : std::cerr;
 
             if (options_.seed)
+            {
+                if (*options_.seed < 1 || *options_.seed > ScenarioLimits::maxSeed)
+                    throw std::invalid_argument("benchmark of '" + scenario.name + "': the seed must be between 1 and " +
+                                                std::to_string(ScenarioLimits::maxSeed) + ", not " +
+                                                std::to_string(*options_.seed));
                 ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(*options_.seed));
+                if (ompl::RNG::getSeed() != *options_.seed)
+                    throw std::invalid_argument("benchmark of '" + scenario.name + "': the seed " +
+                                                std::to_string(*options_.seed) +
+                                                " could not be applied: OMPL's random number generation had already "
+                                                "started (seed OMPL before building the ScenarioWorld)");
+            }
 
             std::string directory = options_.outputDirectory;
             if (directory.empty())

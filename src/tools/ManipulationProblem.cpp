@@ -5,6 +5,9 @@
 #include <ompl/base/goals/GoalStates.h>
 
 #include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace ompl_manip
@@ -13,12 +16,20 @@ namespace ompl_manip
     {
         double validityResolution(const ManipulationProblem &problem, const ompl::base::StateSpace &space)
         {
+            // OMPL's longest valid segment fraction must lie in (0, 1): a step at or beyond the extent
+            // is an error here, not a fraction clamped to 1 that OMPL then refuses without a name.
             const double extent = space.getMaximumExtent();
-            if (!(extent > 0.0) || !(problem.collisionStep > 0.0))
-                throw std::invalid_argument("validityResolution: problem '" + problem.name + "' has collision step " +
-                                            std::to_string(problem.collisionStep) + " and a space of extent " +
-                                            std::to_string(extent));
-            return std::min(1.0, problem.collisionStep / extent);
+            const double fraction = problem.collisionStep / extent;
+            if (!std::isfinite(extent) || !(extent > 0.0) || !(problem.collisionStep > 0.0) || !(fraction < 1.0) ||
+                !(fraction > 0.0))
+            {
+                std::ostringstream msg;
+                msg << std::setprecision(10) << "validityResolution: problem '" << problem.name << "' has collision step "
+                    << problem.collisionStep << " and a space of extent " << extent
+                    << " (the step must be > 0 and below the extent)";
+                throw std::invalid_argument(msg.str());
+            }
+            return fraction;
         }
 
         ompl::geometric::SimpleSetupPtr makeGraphSetup(const ManipulationProblem &problem, projection::ProjectorType projector)

@@ -128,7 +128,7 @@ namespace ompl_manip
 
             bool validIdentifier(const std::string &name, bool planner)
             {
-                if (name.empty())
+                if (name.empty() || name.size() > ScenarioLimits::maxNameLength)
                     return false;
                 for (char c : name)
                 {
@@ -264,6 +264,40 @@ namespace ompl_manip
                 return value;
             }
 
+            /** A number against its parameter's range suggestion "lo:step:hi": refused below 0 when lo is
+                0 (a distance, count or probability is never negative), above 1 when the range is 0 to 1
+                (a fraction). Other suggestions are only suggestions. */
+            bool withinSuggestion(const ompl::base::GenericParamPtr &param, const std::string &value, std::string &why)
+            {
+                const bool numeric = isParam<double>(param) || isParam<float>(param) || isParam<long double>(param) ||
+                                     isParam<int>(param) || isParam<long>(param) || isParam<long long>(param);
+                if (!numeric)
+                    return true;
+                const std::string range = param->getRangeSuggestion();
+                const auto c1 = range.find(':'), c2 = range.rfind(':');
+                if (c1 == std::string::npos || c1 == c2)
+                    return true;
+                char *end = nullptr;
+                const std::string loText = range.substr(0, c1), hiText = range.substr(c2 + 1);
+                const double lo = std::strtod(loText.c_str(), &end);
+                if (loText.empty() || *end != '\0')
+                    return true;
+                const double hi = std::strtod(hiText.c_str(), &end);
+                const bool hiOk = !hiText.empty() && *end == '\0';
+                const double x = std::strtod(value.c_str(), nullptr);
+                if (lo == 0.0 && x < 0.0)
+                {
+                    why = "expected a number >= 0";
+                    return false;
+                }
+                if (lo == 0.0 && hiOk && hi == 1.0 && x > 1.0)
+                {
+                    why = "expected a fraction between 0 and 1";
+                    return false;
+                }
+                return true;
+            }
+
             std::vector<std::string> parameterNames(const ompl::base::Planner &planner)
             {
                 std::vector<std::string> names;
@@ -292,7 +326,7 @@ namespace ompl_manip
                     const auto param = planner.params().getParams().at(kv.first);
                     std::string why;
                     const auto value = normalizeValue(param, kv.second, why);
-                    bool ok = value.has_value();
+                    bool ok = value.has_value() && withinSuggestion(param, *value, why);
                     if (ok)
                     {
                         try
@@ -347,7 +381,7 @@ namespace ompl_manip
                     s.name = string(required(root, "", "name"), "name");
                     if (!validIdentifier(s.name, false))
                         fail(root["name"], "name", "invalid experiment name", s.name,
-                             "use letters, digits, '_' and '-'");
+                             "use 1 to 100 letters, digits, '_' and '-'");
 
                     const YAML::Node models = required(root, "", "models");
                     checkSequence(models, "models", true);
@@ -394,11 +428,26 @@ namespace ompl_manip
                         if (const YAML::Node n = g["crossed_foliation"])
                             s.crossedFoliation = boolean(n, "graph.crossed_foliation");
                         if (const YAML::Node n = g["placement_margin"])
-                            s.placementMargin = positive(n, "graph.placement_margin", true);
+                            s.placementMargin = atMost(n, "graph.placement_margin", positive(n, "graph.placement_margin", true),
+                                                       ScenarioLimits::maxPlacementMargin, "m");
                         if (const YAML::Node n = g["collision_step"])
-                            s.collisionStep = positive(n, "graph.collision_step", false);
+                        {
+                            // The lower end relative to the space's extent is checked by ScenarioWorld.
+                            s.collisionStep = atMost(n, "graph.collision_step", positive(n, "graph.collision_step", false),
+                                                     ScenarioLimits::maxCollisionStep,
+                                                     "a configuration-space distance between collision checks");
+                        }
                         if (const YAML::Node n = g["max_points_per_unit_length"])
-                            s.maxPointsPerUnitLength = positive(n, "graph.max_points_per_unit_length", false);
+                        {
+                            const double x = positive(n, "graph.max_points_per_unit_length", false);
+                            if (x < ScenarioLimits::minPointsPerUnitLength)
+                                fail(n, "graph.max_points_per_unit_length", "must be at least " +
+                                                                                number(ScenarioLimits::minPointsPerUnitLength) +
+                                                                                ", got",
+                                     describe(n));
+                            s.maxPointsPerUnitLength = atMost(n, "graph.max_points_per_unit_length", x,
+                                                              ScenarioLimits::maxPointsPerUnitLength, "");
+                        }
                     }
 
                     s.start = readConfiguration(required(root, "", "start"), "start");
@@ -433,11 +482,12 @@ namespace ompl_manip
                     }
 
                     if (const YAML::Node n = root["time_limit"])
-                        s.timeLimit = positive(n, "time_limit", false);
+                        s.timeLimit = atMost(n, "time_limit", positive(n, "time_limit", false), ScenarioLimits::maxTimeLimit,
+                                             "seconds");
                     if (const YAML::Node n = root["runs"])
-                        s.runs = static_cast<unsigned int>(integer(n, "runs", 1, std::numeric_limits<unsigned int>::max()));
+                        s.runs = static_cast<unsigned int>(integer(n, "runs", 1, ScenarioLimits::maxRuns));
                     if (const YAML::Node n = root["seed"])
-                        s.seed = static_cast<unsigned int>(integer(n, "seed", 1, std::numeric_limits<unsigned int>::max()));
+                        s.seed = seed(n);
                     if (const YAML::Node n = root["output"])
                         s.output = string(n, "output");
                 }
@@ -574,14 +624,64 @@ namespace ompl_manip
                     return x;
                 }
 
-                long long integer(const YAML::Node &node, const std::string &key, long long lower, long long upper) const
+                /** A decimal integer in [lower, upper]: digits only (an optional '-' if lower < 0), no
+                    leading zero, no "0x", "+", exponent or fraction (yaml-cpp would read "0x10" as 16). */
+                long long integer(const YAML::Node &node, const std::string &key, long long lower,
+                                  unsigned long long upper) const
                 {
-                    long long x = 0;
-                    if (!node.IsScalar() || !YAML::convert<long long>::decode(node, x))
-                        fail(node, key, "expected an integer, got" + (node.IsScalar() ? std::string("") : " " + typeName(node)),
+                    if (!node.IsScalar())
+                        fail(node, key, "expected an integer, got " + typeName(node), describe(node));
+                    const std::string &text = node.Scalar();
+                    const bool negative = !text.empty() && text[0] == '-';
+                    const std::string digits = negative ? text.substr(1) : text;
+                    const bool ok = !digits.empty() && digits.size() <= 20 &&
+                                    digits.find_first_not_of("0123456789") == std::string::npos &&
+                                    (digits.size() == 1 || digits[0] != '0');
+                    if (!ok)
+                        fail(node, key, "expected an integer (decimal digits, no sign, no leading zero), got", text);
+                    const std::string range = "must be between " + std::to_string(lower) + " and " + std::to_string(upper) + ", got";
+                    if (negative)
+                    {
+                        if (lower >= 0 || digits.size() > 18 || -std::stoll(digits) < lower)
+                            fail(node, key, range, text);
+                        return -std::stoll(digits);
+                    }
+                    errno = 0;
+                    const unsigned long long x = std::strtoull(digits.c_str(), nullptr, 10);
+                    if (errno == ERANGE || x > upper || (lower > 0 && x < static_cast<unsigned long long>(lower)))
+                        fail(node, key, range, text);
+                    return static_cast<long long>(x);
+                }
+
+                /** Same rule and message as loadScenarioSeed(). */
+                unsigned int seed(const YAML::Node &node) const
+                {
+                    const std::optional<unsigned int> x = node.IsScalar() ? parseSeed(node.Scalar()) : std::nullopt;
+                    if (!x)
+                        fail(node, "seed",
+                             "expected an integer between 1 and " + std::to_string(ScenarioLimits::maxSeed) +
+                                 " (decimal digits, no sign, no leading zero), got",
+                             node.IsScalar() ? node.Scalar() : describe(node));
+                    return *x;
+                }
+
+                /** x (read from node) if x <= limit; `unit` completes the message. */
+                double atMost(const YAML::Node &node, const std::string &key, double x, double limit,
+                              const std::string &unit) const
+                {
+                    if (!(x <= limit))
+                        fail(node, key,
+                             "must be at most " + number(limit) + (unit.empty() ? std::string() : " (" + unit + ")") + ", got",
                              describe(node));
-                    if (x < lower || x > upper)
-                        fail(node, key, "must be between " + std::to_string(lower) + " and " + std::to_string(upper) + ", got",
+                    return x;
+                }
+
+                /** A finite number with |x| <= limit. */
+                double bounded(const YAML::Node &node, const std::string &key, double limit, const std::string &what) const
+                {
+                    const double x = real(node, key);
+                    if (!(std::abs(x) <= limit))
+                        fail(node, key, what + " must lie in [-" + number(limit) + ", " + number(limit) + "], got",
                              describe(node));
                     return x;
                 }
@@ -595,15 +695,13 @@ namespace ompl_manip
                 }
 
                 Eigen::VectorXd numbers(const YAML::Node &node, const std::string &key, std::size_t count,
-                                        std::size_t alternative = 0) const
+                                        double limit, const std::string &what) const
                 {
-                    const std::string expected =
-                        alternative ? std::to_string(count) + " or " + std::to_string(alternative) : std::to_string(count);
-                    if (!node.IsSequence() || (node.size() != count && (!alternative || node.size() != alternative)))
-                        fail(node, key, "expected a list of " + expected + " numbers, got", describe(node));
+                    if (!node.IsSequence() || node.size() != count)
+                        fail(node, key, "expected a list of " + std::to_string(count) + " numbers, got", describe(node));
                     Eigen::VectorXd v(static_cast<int>(node.size()));
                     for (std::size_t i = 0; i < node.size(); ++i)
-                        v[static_cast<int>(i)] = real(node[i], key + "[" + std::to_string(i) + "]");
+                        v[static_cast<int>(i)] = bounded(node[i], key + "[" + std::to_string(i) + "]", limit, what);
                     return v;
                 }
 
@@ -612,9 +710,9 @@ namespace ompl_manip
                     checkKeys(node, key, {"xyz", "rpy"});
                     Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
                     if (const YAML::Node n = node["xyz"])
-                        xyz = numbers(n, key + ".xyz", 3);
+                        xyz = numbers(n, key + ".xyz", 3, ScenarioLimits::maxLength, "a coordinate (m)");
                     if (const YAML::Node n = node["rpy"])
-                        rpy = numbers(n, key + ".rpy", 3);
+                        rpy = numbers(n, key + ".rpy", 3, ScenarioLimits::maxAngle, "an angle (rad)");
                     return model::Transform::fromXyzRpy(xyz, rpy);
                 }
 
@@ -642,7 +740,7 @@ namespace ompl_manip
                     m.name = string(required(node, path, "name"), path + ".name");
                     if (!validIdentifier(m.name, false))
                         fail(node["name"], path + ".name", "invalid model name", m.name,
-                             "use letters, digits, '_' and '-'");
+                             "use 1 to 100 letters, digits, '_' and '-'");
                     for (const auto &other : scenario_.models)
                         if (other.name == m.name)
                             fail(node["name"], path + ".name", "duplicate model name", m.name);
@@ -673,9 +771,11 @@ namespace ompl_manip
                         const bool planar = m.rootJoint == model::JointType::Planar;
                         const std::size_t count = planar ? 2 : 3;
                         if (const YAML::Node n = b["lower"])
-                            m.lower.head(static_cast<int>(count)) = numbers(n, key + ".lower", count);
+                            m.lower.head(static_cast<int>(count)) =
+                                numbers(n, key + ".lower", count, ScenarioLimits::maxLength, "a bound (m)");
                         if (const YAML::Node n = b["upper"])
-                            m.upper.head(static_cast<int>(count)) = numbers(n, key + ".upper", count);
+                            m.upper.head(static_cast<int>(count)) =
+                                numbers(n, key + ".upper", count, ScenarioLimits::maxLength, "a bound (m)");
                         if (planar)
                             m.lower.z() = m.upper.z() = 0.0;
                         for (std::size_t i = 0; i < count; ++i)
@@ -685,6 +785,38 @@ namespace ompl_manip
                                          vectorText(m.upper.head(static_cast<int>(count))));
                     }
                     return m;
+                }
+
+                /** std::regex compiles (and matches) by recursion: a pattern's length and group nesting
+                    are bounded before it is compiled, so that no pattern can overflow the stack. */
+                void checkPatternSize(const YAML::Node &node, const std::string &key, const std::string &pattern) const
+                {
+                    if (pattern.size() > ScenarioLimits::maxPatternLength)
+                        fail(node, key,
+                             "regular expression of " + std::to_string(pattern.size()) + " characters (at most " +
+                                 std::to_string(ScenarioLimits::maxPatternLength) + ")",
+                             pattern);
+                    int depth = 0, deepest = 0;
+                    bool inClass = false;
+                    for (std::size_t i = 0; i < pattern.size(); ++i)
+                    {
+                        const char c = pattern[i];
+                        if (c == '\\')
+                            ++i;  // an escaped character, whatever it is
+                        else if (inClass)
+                            inClass = c != ']';
+                        else if (c == '[')
+                            inClass = true;  // ECMAScript: the class ends at the first unescaped ']' ("[]" is empty)
+                        else if (c == '(')
+                            deepest = std::max(deepest, ++depth);
+                        else if (c == ')' && depth > 0)
+                            --depth;
+                    }
+                    if (deepest > ScenarioLimits::maxPatternNesting)
+                        fail(node, key,
+                             "regular expression with " + std::to_string(deepest) + " nested groups (at most " +
+                                 std::to_string(ScenarioLimits::maxPatternNesting) + ")",
+                             pattern);
                 }
 
                 affordance::Rule readRule(const YAML::Node &node, const std::string &path)
@@ -697,6 +829,7 @@ namespace ompl_manip
                         {
                             const std::string key = path + "." + field;
                             const std::string pattern = string(n, key);
+                            checkPatternSize(n, key, pattern);
                             try
                             {
                                 std::regex re(pattern, std::regex::ECMAScript);
@@ -723,7 +856,8 @@ namespace ompl_manip
                         const std::string key = path + ".joints";
                         checkNameMap(joints, key);
                         for (auto it = joints.begin(); it != joints.end(); ++it)
-                            c.joints[it->first.Scalar()] = real(it->second, key + "." + it->first.Scalar());
+                            c.joints[it->first.Scalar()] = bounded(it->second, key + "." + it->first.Scalar(),
+                                                                   ScenarioLimits::maxLength, "a joint value (m or rad)");
                     }
                     if (const YAML::Node objects = node["objects"])
                     {
@@ -769,7 +903,7 @@ namespace ompl_manip
                     p.name = string(required(node, path, "name"), path + ".name");
                     if (!validIdentifier(p.name, true))
                         fail(node["name"], path + ".name", "invalid planner name", p.name,
-                             "use letters, digits, '_', '-', '.' and '+'");
+                             "use 1 to 100 letters, digits, '_', '-', '.' and '+'");
                     p.type = string(required(node, path, "type"), path + ".type");
                     if (std::find_if(plannerTable().begin(), plannerTable().end(),
                                      [&](const PlannerType &t) { return p.type == t.name; }) == plannerTable().end())
@@ -804,6 +938,23 @@ namespace ompl_manip
                     auto probe = createPlanner(p.type, probeSpaceInformation());
                     probe->setName(p.name);
                     applyParameters(*probe, p, source_, scenario_.lines);
+                    // MRRT reads transition_weights in setup(): its parser now (the names need the
+                    // graph: ScenarioWorld checks them).
+                    auto weights = p.parameters.find("transition_weights");
+                    if (p.type == "MRRT" && weights != p.parameters.end())
+                    {
+                        const std::string pkey = path + ".parameters.transition_weights";
+                        try
+                        {
+                            planners::MRRT::parseTransitionWeights(weights->second, "planner '" + p.name + "'", nullptr);
+                        }
+                        catch (const std::exception &e)
+                        {
+                            fail(node["parameters"]["transition_weights"], pkey,
+                                 "planner '" + p.name + "' (MRRT) rejects the value of 'transition_weights'",
+                                 weights->second, e.what());
+                        }
+                    }
                     return p;
                 }
 
@@ -812,17 +963,37 @@ namespace ompl_manip
                 Scenario &scenario_;
             };
 
-            Scenario parse(const std::string &yaml, const std::string &source, const fs::path &directory)
+            /** The one YAML document of a scenario file (none: a null node). */
+            YAML::Node loadDocument(const std::string &yaml, const std::string &source)
             {
-                YAML::Node root;
+                std::vector<YAML::Node> documents;
                 try
                 {
-                    root = YAML::Load(yaml);
+                    documents = YAML::LoadAll(yaml);
                 }
                 catch (const YAML::Exception &e)
                 {
                     throw ScenarioError(source + ": malformed YAML: " + e.what());
                 }
+                if (documents.size() > 1)
+                {
+                    const YAML::Mark mark = documents[1].Mark();
+                    std::string first;
+                    if (documents[1].IsScalar())
+                        first = documents[1].Scalar();
+                    else if (documents[1].IsMap() && documents[1].begin() != documents[1].end() &&
+                             documents[1].begin()->first.IsScalar())
+                        first = documents[1].begin()->first.Scalar();
+                    throw ScenarioError(formatError(source, "", "a second YAML document", first.empty() ? std::nullopt : std::optional<std::string>(first),
+                                                    "a scenario file holds one document (remove the '---' line and what follows, or merge it)",
+                                                    mark.is_null() ? -1 : mark.line + 1));
+                }
+                return documents.empty() ? YAML::Node(YAML::NodeType::Null) : documents.front();
+            }
+
+            Scenario parse(const std::string &yaml, const std::string &source, const fs::path &directory)
+            {
+                const YAML::Node root = loadDocument(yaml, source);
                 Scenario s;
                 s.file = source;
                 try
@@ -840,6 +1011,43 @@ namespace ompl_manip
                 return s;
             }
         }  // namespace
+
+        std::optional<unsigned int> parseSeed(const std::string &text)
+        {
+            if (text.empty() || text.size() > 10 || text.find_first_not_of("0123456789") != std::string::npos ||
+                text[0] == '0')
+                return std::nullopt;
+            const unsigned long long x = std::stoull(text);
+            if (x < 1 || x > ScenarioLimits::maxSeed)
+                return std::nullopt;
+            return static_cast<unsigned int>(x);
+        }
+
+        unsigned int loadScenarioSeed(const std::string &file)
+        {
+            std::error_code ec;
+            fs::path path = fs::absolute(fs::path(file), ec);
+            if (ec)
+                path = fs::path(file);
+            path = path.lexically_normal();
+            std::ifstream in(path);
+            if (!in || fs::is_directory(path, ec))
+                throw ScenarioError(path.string() + ": cannot read the scenario file \"" + file + "\"");
+            std::ostringstream text;
+            text << in.rdbuf();
+            const YAML::Node root = loadDocument(text.str(), path.string());
+            if (!root.IsMap() || !root["seed"])
+                return Scenario().seed;  // loadScenario() reports what is wrong with the rest
+            const YAML::Node n = root["seed"];
+            const std::optional<unsigned int> seed = n.IsScalar() ? parseSeed(n.Scalar()) : std::nullopt;
+            if (!seed)
+                throw ScenarioError(formatError(path.string(), "seed",
+                                                "expected an integer between 1 and " + std::to_string(ScenarioLimits::maxSeed) +
+                                                    " (decimal digits, no sign, no leading zero), got",
+                                                n.IsScalar() ? n.Scalar() : std::string("a ") + (n.IsSequence() ? "list" : "map"),
+                                                "", n.Mark().is_null() ? -1 : n.Mark().line + 1));
+            return *seed;
+        }
 
         Scenario loadScenario(const std::string &file)
         {
@@ -971,6 +1179,26 @@ namespace ompl_manip
             }
             device_ = builder.build();
 
+            // The collision step against the space it walks (OMPL: validity checking resolution =
+            // step / extent, a fraction in (0, 1); PathWalker: a motion across the space within its
+            // sample budget).
+            {
+                const double extent = device_->configurationSpace().maximumExtent();
+                const std::string key = "graph.collision_step";
+                const std::string hint = "the configuration space's maximum extent is " + number(extent) +
+                                         ": the step must be below it and at least extent / " +
+                                         number(ScenarioLimits::maxChecksPerExtent) + " = " +
+                                         number(extent / ScenarioLimits::maxChecksPerExtent);
+                if (!std::isfinite(extent) || !(extent > 0.0))
+                    throw error("models", "the configuration space has no finite, positive extent", number(extent));
+                if (!(s.collisionStep < extent))
+                    throw error(key, "collision step not below the extent of the configuration space",
+                                number(s.collisionStep), hint);
+                if (!(s.collisionStep * ScenarioLimits::maxChecksPerExtent >= extent))
+                    throw error(key, "collision step too small for the configuration space", number(s.collisionStep),
+                                hint);
+            }
+
             // The factory (it only looks the documentation's frames up), rules.
             factory_ = std::make_shared<affordance::GraphFactory>(device_);
             for (std::size_t i = 0; i < s.models.size(); ++i)
@@ -1016,6 +1244,33 @@ namespace ompl_manip
                                     "disable_collisions names an unknown link", device_->findLink(a) < 0 ? a : b);
                     collision_->disableCollision(a, b);
                 }
+
+            // MRRT's transition weights name transitions of its planner's graph.
+            for (const PlannerSpec &p : s.planners)
+            {
+                auto weights = p.parameters.find("transition_weights");
+                if (p.type != "MRRT" || weights == p.parameters.end())
+                    continue;
+                const std::string key = p.key + ".parameters.transition_weights";
+                const graph::ConstraintGraphPtr &g = graph(p.graph);
+                try
+                {
+                    planners::MRRT::parseTransitionWeights(weights->second, "planner '" + p.name + "'", g.get());
+                }
+                catch (const std::exception &e)
+                {
+                    std::vector<std::string> names;
+                    for (std::size_t t = 0; t < g->transitionCount(); ++t)
+                        names.push_back(g->transition(static_cast<int>(t)).name);
+                    std::string list = join(names);
+                    if (list.size() > 400)
+                        list = list.substr(0, 397) + "...";
+                    throw error(key, "planner '" + p.name + "' (MRRT) rejects the value of 'transition_weights'",
+                                weights->second,
+                                std::string(e.what()) + " (the transitions of its graph '" +
+                                    affordance::guidanceName(p.graph) + "': " + list + ")");
+                }
+            }
 
             // Start and goals.
             start_ = configurationOf(s.start);

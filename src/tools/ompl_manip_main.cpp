@@ -202,7 +202,7 @@ namespace
         std::string scenario;
         std::optional<std::string> planner;
         std::optional<double> time;
-        std::optional<unsigned long> seed;
+        std::optional<unsigned int> seed;
         std::optional<std::string> output;
         std::optional<unsigned int> runs;
         std::optional<std::string> guidance;
@@ -211,13 +211,18 @@ namespace
         bool help{false};
     };
 
+    std::string number(double v, int precision = 10);
+
     double parsePositiveDouble(const std::string &option, const std::string &text, const std::string &verb)
     {
         errno = 0;
         char *end = nullptr;
         const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(v) || !(v > 0.0))
-            throw UsageError(option + " expects a positive number of seconds, not '" + text + "'", verb);
+        if (text.empty() || *end != '\0' || errno != 0 || !std::isfinite(v) || !(v > 0.0) ||
+            v > tools::ScenarioLimits::maxTimeLimit)
+            throw UsageError(option + " expects a positive number of seconds (at most " +
+                                 number(tools::ScenarioLimits::maxTimeLimit) + "), not '" + text + "'",
+                             verb);
         return v;
     }
 
@@ -307,7 +312,15 @@ namespace
             else if (name == "--time")
                 a.time = parsePositiveDouble(name, value, a.verb);
             else if (name == "--seed")
-                a.seed = parsePositiveInteger(name, value, a.verb, std::numeric_limits<std::uint32_t>::max());
+            {
+                const std::optional<unsigned int> seed = tools::parseSeed(value);
+                if (!seed)
+                    throw UsageError("--seed expects an integer between 1 and " +
+                                         std::to_string(tools::ScenarioLimits::maxSeed) +
+                                         " (decimal digits, no sign, no leading zero), not '" + value + "'",
+                                     a.verb);
+                a.seed = *seed;
+            }
             else if (name == "--output")
             {
                 if (value.empty())
@@ -316,7 +329,7 @@ namespace
             }
             else if (name == "--runs")
                 a.runs = static_cast<unsigned int>(
-                    parsePositiveInteger(name, value, a.verb, std::numeric_limits<unsigned int>::max()));
+                    parsePositiveInteger(name, value, a.verb, tools::ScenarioLimits::maxRuns));
             else if (name == "--guidance")
                 a.guidance = value;
             else if (name == "--no-plots")
@@ -350,7 +363,7 @@ namespace
         return (fs::path(dir) / file).string();
     }
 
-    std::string number(double v, int precision = 10)
+    std::string number(double v, int precision)
     {
         if (!std::isfinite(v))
             return "null";
@@ -571,32 +584,47 @@ namespace
         return 0;
     }
 
-    /** The scenario's `seed` (a positive integer; the default of tools::Scenario if the key is
-        absent), read ahead of loadScenario(); empty if the file does not parse or the value is not
-        a positive integer (loadScenario() then reports the error). */
-    std::optional<unsigned long> scenarioSeed(const std::string &file)
+    /** While it is installed, OMPL's warnings and errors are kept (and printed as usual): while a
+        scenario is loaded, any of them is an error of the program (a seed OMPL could not apply, a
+        parameter it refused), never a line on stderr followed by exit status 0. */
+    class OmplLogCapture : public ompl::msg::OutputHandler
     {
-        try
+    public:
+        OmplLogCapture() : previous_(ompl::msg::getOutputHandler())
         {
-            const YAML::Node root = YAML::LoadFile(file);
-            if (root.IsMap() && !root["seed"])
-                return tools::Scenario().seed;  // loadScenario()'s default
-            if (root.IsMap() && root["seed"].IsScalar())
-            {
-                const std::string text = root["seed"].Scalar();
-                if (!text.empty() && text.size() < 10 && text.find_first_not_of("0123456789") == std::string::npos)
-                {
-                    const unsigned long seed = std::stoul(text);
-                    if (seed > 0)
-                        return seed;
-                }
-            }
+            ompl::msg::useOutputHandler(this);
         }
-        catch (const std::exception &)
+        ~OmplLogCapture() override
         {
+            release();
         }
-        return std::nullopt;
-    }
+        OmplLogCapture(const OmplLogCapture &) = delete;
+        OmplLogCapture &operator=(const OmplLogCapture &) = delete;
+
+        void log(const std::string &text, ompl::msg::LogLevel level, const char *filename, int line) override
+        {
+            if (level >= ompl::msg::LOG_WARN && level != ompl::msg::LOG_NONE && messages_.empty())
+                messages_.push_back(text);
+            if (previous_)
+                previous_->log(text, level, filename, line);
+        }
+        /** Restore the handler that was in place. */
+        void release()
+        {
+            if (installed_)
+                ompl::msg::useOutputHandler(previous_);
+            installed_ = false;
+        }
+        const std::vector<std::string> &messages() const
+        {
+            return messages_;
+        }
+
+    private:
+        ompl::msg::OutputHandler *previous_;
+        bool installed_{true};
+        std::vector<std::string> messages_;
+    };
 
     int run(const Arguments &a)
     {
@@ -604,16 +632,25 @@ namespace
         std::error_code ec;
         if (!fs::is_regular_file(a.scenario, ec))
             throw tools::ScenarioError("scenario file '" + a.scenario + "' not found");
+        OmplLogCapture capture;
         // The seed goes in before anything random exists: loadScenario() already instantiates the
         // planners (to check their parameters), and each OMPL planner or sampler draws its own seed
-        // from ompl::RNG when it is made. So the scenario's seed is read ahead of loadScenario().
-        const std::optional<unsigned long> early = a.seed ? a.seed : scenarioSeed(a.scenario);
-        if (early)
-            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(*early));
+        // from ompl::RNG when it is made (ompl::RNG::setSeed only takes effect before the first one).
+        // So the scenario's seed is read, with loadScenario()'s checks, ahead of loadScenario().
+        const unsigned int seed = a.seed ? *a.seed : tools::loadScenarioSeed(a.scenario);
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+        if (ompl::RNG::getSeed() != seed)
+            throw tools::ScenarioError((a.seed ? std::string("--seed") : fs::absolute(a.scenario).lexically_normal().string() + ": seed") +
+                                       ": the seed \"" + std::to_string(seed) +
+                                       "\" could not be applied: OMPL's random number generation had already started (its seed is " +
+                                       std::to_string(ompl::RNG::getSeed()) + ")");
         tools::Scenario scenario = tools::loadScenario(a.scenario);
-        if (!early || (!a.seed && *early != scenario.seed))
-            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(scenario.seed));  // late, OMPL warns
+        const std::string file = scenario.file;
         tools::ScenarioWorld world(std::move(scenario));
+        capture.release();
+        if (!capture.messages().empty())
+            throw tools::ScenarioError(file + ": OMPL reported, while the scenario was loaded: " +
+                                       capture.messages().front());
         if (a.verb == "plan")
             return runPlan(a, world);
         if (a.verb == "benchmark")

@@ -126,6 +126,13 @@ namespace ompl_manip
             std::string getProjector() const;
             /** \brief Override transition weights: "name=w;name=w" (names as in the graph). */
             void setTransitionWeights(const std::string &spec);
+            /** \brief The parser of setTransitionWeights (used by setup(), and by the scenario loader to
+                check a spec before planning): (transition name, weight) pairs in order; throws
+                ompl::Exception (prefixed by `who`) on an item that is not name=weight or a weight that
+                is not a finite number >= 0, and, if `graph` is given, on a name it has no transition of. */
+            static std::vector<std::pair<std::string, double>> parseTransitionWeights(const std::string &spec,
+                                                                                     const std::string &who,
+                                                                                     const graph::ConstraintGraph *graph);
             std::string getTransitionWeights() const
             {
                 return weightSpec_;

@@ -16,9 +16,9 @@
  *     - {gripper: "ur5/.*", handle: "ball/.*", allow: true}
  *   graph:                                 # optional
  *     crossed_foliation: true
- *     placement_margin: 0.002              # >= 0
- *     collision_step: 0.02                 # configuration-space distance between collision checks (> 0)
- *     max_points_per_unit_length: 20       # N_max of the path projectors
+ *     placement_margin: 0.002              # 0 to 1 (m)
+ *     collision_step: 0.02                 # configuration-space distance between collision checks (see Ranges)
+ *     max_points_per_unit_length: 20       # N_max of the path projectors (1 to 1e6)
  *     lipschitz: bound                     # the only value: proven segment bounds (Appendix A)
  *   start:
  *     joints: {ur5/shoulder_pan_joint: 0.0, ...}   # by device joint name; others neutral
@@ -33,9 +33,9 @@
  *       type: MRRT                         # one of plannerTypes()
  *       graph: waypoint                    # none | states | waypoint (affordance::Guidance)
  *       parameters: {range: 0}             # OMPL planner parameters (ParamSet), as strings
- *   time_limit: 10                         # seconds per run (> 0)
- *   runs: 20                               # >= 1
- *   seed: 1                                # >= 1 (ompl::RNG refuses 0)
+ *   time_limit: 10                         # seconds per run (> 0, at most 1e6)
+ *   runs: 20                               # 1 to 1e6
+ *   seed: 1                                # 1 to 4294967295 (ompl::RNG refuses 0)
  *   output: results/ur5_ball_in_box        # relative to the current directory (empty: the runner's default)
  *
  * Object poses (start.objects, goal.objects) are world poses of the object's root link. They become
@@ -52,8 +52,32 @@
  * `/x/s.yaml: planners[1].graph: unknown graph "foo": expected none, states or waypoint (line 14)`.
  * ScenarioWorld then loads the world and checks it against the documentation: unknown file,
  * gripper, handle, joint or model; a start in no graph state; a goal object off every contact
- * surface; start or goal in collision.
- */
+ * surface; start or goal in collision; a collision step the space cannot use; MRRT
+ * transition_weights naming no transition of the planner's graph.
+ *
+ * Ranges (ScenarioLimits; every number must also be finite — .nan, .inf are errors):
+ *   - one YAML document per file (a second `---` document is an error);
+ *   - names (name, models[i].name, planners[i].name): 1 to 100 characters of the set given above;
+ *   - lengths (pose xyz, bounds, start/goal object xyz) and joint values: |x| <= 1000 (m or rad);
+ *     bounds lower < upper; revolute and prismatic joint values within the joint's URDF limits;
+ *   - angles (rpy): |x| <= 100 rad;
+ *   - graph.placement_margin: 0 to 1 (m);
+ *   - graph.collision_step: > 0 and at most 10 when read; with the world, below the maximum extent
+ *     E of the configuration space (OMPL's longest valid segment fraction, step / E, lies in
+ *     (0, 1)) and at least E / 1e6 (a motion across the space is checked within PathWalker's
+ *     default budget of 1e6 samples);
+ *   - graph.max_points_per_unit_length: 1 to 1e6;
+ *   - time_limit: > 0 and at most 1e6 s;  runs: 1 to 1e6;
+ *   - seed: 1 to 4294967295 (the values ompl::RNG's seed generator tells apart), decimal digits
+ *     only: "0x1", "+1", "1.5", "-1", "", "007" are errors (so is `--seed` on the command line);
+ *   - rules[i].gripper and .handle: valid ECMAScript regular expressions of at most 1000
+ *     characters and at most 32 nested groups (std::regex compiles and matches recursively);
+ *   - planner parameters: the type of the parameter (numbers parse whole and are finite),
+ *     accepted by the planner's setParam, not below the lower end of the parameter's range
+ *     suggestion ("0.:1.:100." refuses -1); MRRT's transition_weights ("name=w;name=w", w >= 0)
+ *     parsed at load by the planner's own parser (MRRT::parseTransitionWeights), its names
+ *     checked against the graph by ScenarioWorld.
+  */
 #ifndef OMPL_MANIP_TOOLS_SCENARIO_
 #define OMPL_MANIP_TOOLS_SCENARIO_
 
@@ -78,6 +102,29 @@ namespace ompl_manip
         public:
             using std::runtime_error::runtime_error;
         };
+
+        /** \brief The ranges loadScenario() and ScenarioWorld enforce (see the file comment). */
+        struct ScenarioLimits
+        {
+            static constexpr std::size_t maxNameLength = 100;
+            static constexpr double maxLength = 1e3;        ///< |xyz|, bounds, joint values (m or rad)
+            static constexpr double maxAngle = 100.0;       ///< |rpy| (rad)
+            static constexpr double maxPlacementMargin = 1.0;
+            static constexpr double maxCollisionStep = 10.0;
+            /** \brief collision_step >= extent / this (PathWalker's default sample budget). */
+            static constexpr double maxChecksPerExtent = 1e6;
+            static constexpr double minPointsPerUnitLength = 1.0;
+            static constexpr double maxPointsPerUnitLength = 1e6;
+            static constexpr double maxTimeLimit = 1e6;     ///< seconds
+            static constexpr unsigned int maxRuns = 1000000;
+            static constexpr unsigned long maxSeed = 4294967295ul;
+            static constexpr std::size_t maxPatternLength = 1000;
+            static constexpr int maxPatternNesting = 32;
+        };
+
+        /** \brief A seed as the scenario's `seed` and `--seed` take it: decimal digits only, no sign,
+            no leading zero, 1 to ScenarioLimits::maxSeed; empty if the text is not one. */
+        std::optional<unsigned int> parseSeed(const std::string &text);
 
         struct ModelSpec
         {
@@ -139,6 +186,11 @@ namespace ompl_manip
             parameters are tried on a planner of each type built on a stand-in space (so building it
             draws seeds from ompl::RNG's seed generator: seed OMPL before loading, if at all). */
         Scenario loadScenario(const std::string &file);
+        /** \brief The `seed` of a scenario file (Scenario's default if it has none), read with the
+            checks loadScenario() makes of it (one YAML document, a map, the seed's syntax and range),
+            so that a program can seed ompl::RNG before loadScenario() builds anything random; throws
+            ScenarioError like loadScenario(). */
+        unsigned int loadScenarioSeed(const std::string &file);
         /** \brief Same from a string; relative paths are resolved against `directory`; `sourceName` stands
             for the file in messages and in Scenario::file. */
         Scenario loadScenarioString(const std::string &yaml, const std::string &sourceName, const std::string &directory);

@@ -87,6 +87,7 @@ ompl_manip_add_test(test_affordance_constraints test_affordance_constraints.cpp)
 ompl_manip_add_test(test_graph_factory test_graph_factory.cpp)
 target_link_libraries(test_graph_factory PRIVATE ompl_manip_demo_scenes)
 ompl_manip_add_test(test_scenario test_scenario.cpp)
+ompl_manip_add_test(test_scenario_validation test_scenario_validation.cpp)
 ompl_manip_add_test(test_cli test_cli.cpp)
 # test_cli runs the built ompl-manip program on tests/data/tiny_ball.yaml.
 add_dependencies(test_cli ompl-manip)

@@ -28,6 +28,7 @@
 #endif
 
 namespace fs = std::filesystem;
+using testing::AllOf;
 using testing::HasSubstr;
 
 namespace
@@ -393,4 +394,108 @@ TEST_F(CliTest, BenchmarkWritesLogDatabaseAndJson)
     {
         EXPECT_TRUE(fs::exists(out / "tiny_ball.png"));
     }
+}
+
+// ------------------------------------------------------------------------- issue 12: bad input
+
+namespace
+{
+    /** tiny_ball.yaml with absolute model paths and `from` replaced by `to` (or `to` appended). */
+    std::string tinyBallWith(const std::string &from, const std::string &to)
+    {
+        std::string yaml = readFile(tinyScenario);
+        yaml = std::regex_replace(yaml, std::regex(R"(\.\./\.\./demos/models/)"),
+                                  std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/");
+        if (from.empty())
+            return yaml + to;
+        const auto at = yaml.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos)
+            yaml.replace(at, from.size(), to);
+        return yaml;
+    }
+}  // namespace
+
+TEST_F(CliTest, SeedOfTheCommandLineAndOfTheScenarioGiveTheSamePath)
+{
+    // A ten-digit seed used to be applied after OMPL's generator had started (OMPL logged an error,
+    // the exit status was 0 and the run differed from --seed with the same value).
+    const fs::path scenario = dir_ / "seeded.yaml";
+    std::ofstream(scenario) << tinyBallWith("seed: 1", "seed: 3000000000");
+    const std::string common = " --planner MRRT_waypoint --time 60";
+    const Result fromOption = run("plan " + quote(tinyScenario) + " --seed 3000000000" + common + " --output a");
+    const Result fromFile = run("plan " + quote(scenario.string()) + common + " --output b");
+    for (const Result *r : {&fromOption, &fromFile})
+    {
+        ASSERT_EQ(r->status, 0) << r->out << r->err;
+        EXPECT_THAT(r->out, HasSubstr(", seed 3000000000\n"));
+        EXPECT_EQ(r->err, "");
+    }
+    const std::string a = readFile(dir_ / "a" / "tiny_ball_path.json"), b = readFile(dir_ / "b" / "tiny_ball_path.json");
+    EXPECT_FALSE(a.empty());
+    EXPECT_TRUE(a == b) << "the two path files differ";
+}
+
+TEST_F(CliTest, MalformedSeedsExitTwoNamingTheSeed)
+{
+    for (const std::string seed : {"0x1", "+1", "1.5", "-1", "", "007", "0", "4294967296"})
+    {
+        Result r = run("plan " + quote(tinyScenario) + " --seed " + quote(seed) + " --output out");
+        EXPECT_EQ(r.status, 2) << seed;
+        ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+        EXPECT_THAT(r.err, AllOf(HasSubstr("--seed"), HasSubstr("'" + seed + "'"), HasSubstr("4294967295"))) << seed;
+
+        const fs::path scenario = dir_ / "bad_seed.yaml";
+        std::ofstream(scenario) << tinyBallWith("seed: 1", "seed: \"" + seed + "\"");
+        r = run("graph " + quote(scenario.string()) + " --output out");
+        EXPECT_EQ(r.status, 2) << seed;
+        ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+        EXPECT_THAT(r.err, AllOf(HasSubstr(scenario.string() + ": seed: "), HasSubstr("\"" + seed + "\""),
+                                 HasSubstr("(line 38)")))
+            << seed;
+    }
+    // The largest seed is taken, and it is the one OMPL uses.
+    const Result r = run("plan " + quote(tinyScenario) + " --seed 4294967295 --planner RRTConnect_none --time 0.01 --output out");
+    EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;
+    EXPECT_THAT(r.out, HasSubstr(", seed 4294967295\n"));
+    EXPECT_EQ(r.err, "");
+}
+
+TEST_F(CliTest, GraphRejectsWhatPlanWouldChokeOn)
+{
+    struct Case
+    {
+        std::string from, to, expected;
+    };
+    const std::vector<Case> cases{
+        {"", "graph: {collision_step: 100}\n", "graph.collision_step: must be at most 10"},
+        {"", "graph: {collision_step: 1e-12}\n", "graph.collision_step: collision step too small"},
+        {"{name: MRRT_waypoint, type: MRRT, graph: waypoint}",
+         "{name: MRRT_waypoint, type: MRRT, graph: waypoint, parameters: {transition_weights: \"nowhere=2\"}}",
+         "planners[0].parameters.transition_weights: planner 'MRRT_waypoint' (MRRT) rejects"},
+        {"upper: [0.9, 0.8, 1.6]", "upper: [1e308, 0.8, 1.6]", "models[2].bounds.upper[0]: "},
+        {"", "---\nname: second\n", "a second YAML document"},
+    };
+    for (const Case &c : cases)
+    {
+        const fs::path scenario = dir_ / "bad.yaml";
+        std::ofstream(scenario) << tinyBallWith(c.from, c.to);
+        for (const std::string verb : {"graph", "plan"})
+        {
+            const Result r = run(verb + " " + quote(scenario.string()) + " --output out");
+            EXPECT_EQ(r.status, 2) << c.to;
+            ASSERT_EQ(lines(r.err).size(), 1u) << r.err;
+            EXPECT_THAT(r.err, AllOf(testing::StartsWith("ompl-manip: " + scenario.string() + ": "), HasSubstr(c.expected)))
+                << c.to;
+        }
+    }
+    for (const std::string option : {"--time 1e300", "--time 2000000"})
+    {
+        const Result r = run("plan " + quote(tinyScenario) + " " + option);
+        EXPECT_EQ(r.status, 2) << option;
+        EXPECT_THAT(r.err, AllOf(HasSubstr("--time"), HasSubstr("at most 1000000"))) << option;
+    }
+    const Result r = run("benchmark " + quote(tinyScenario) + " --runs 1000001");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, AllOf(HasSubstr("--runs"), HasSubstr("1000001")));
 }

@@ -193,11 +193,12 @@ namespace ompl_manip
             const double samples = std::ceil(d / settings_.pointwiseStep);
             if (!(samples <= settings_.maxPointsPerCall))  // also refuses NaN
                 return false;
-            const int n = std::max(1, static_cast<int>(samples));
+            // samples <= maxPointsPerCall (an unsigned int): a long long holds it whatever its value.
+            const long long n = std::max(1LL, static_cast<long long>(samples));
             Eigen::VectorXd q(space_->nq());
-            for (int k = 1; k <= n; ++k)
+            for (long long k = 1; k <= n; ++k)
             {
-                if (!interpolate(q0, qe, static_cast<double>(k) / n, q))
+                if (!interpolate(q0, qe, static_cast<double>(k) / static_cast<double>(n), q))
                     return false;
                 result.points.push_back(q);
             }

@@ -362,6 +362,24 @@ namespace ompl_manip
 
             // ------------------------------------------------------------------------- the reader
 
+            /** A node as it reads in flow style ("[1, 2]", "{a: b}"), "null", or "" if undefined. */
+            std::string describeNode(const YAML::Node &node)
+            {
+                if (!node.IsDefined())
+                    return "";
+                if (node.IsNull())
+                    return "null";
+                if (node.IsScalar())
+                    return node.Scalar();
+                YAML::Node copy = YAML::Clone(node);
+                copy.SetStyle(YAML::EmitterStyle::Flow);
+                YAML::Emitter out;
+                out.SetMapFormat(YAML::Flow);
+                out.SetSeqFormat(YAML::Flow);
+                out << copy;
+                return out.c_str();
+            }
+
             class Reader
             {
             public:
@@ -511,19 +529,7 @@ namespace ompl_manip
 
                 static std::string describe(const YAML::Node &node)
                 {
-                    if (!node.IsDefined())
-                        return "";
-                    if (node.IsNull())
-                        return "null";
-                    if (node.IsScalar())
-                        return node.Scalar();
-                    YAML::Node copy = YAML::Clone(node);
-                    copy.SetStyle(YAML::EmitterStyle::Flow);
-                    YAML::Emitter out;
-                    out.SetMapFormat(YAML::Flow);
-                    out.SetSeqFormat(YAML::Flow);
-                    out << copy;
-                    return out.c_str();
+                    return describeNode(node);
                 }
 
                 static std::string typeName(const YAML::Node &node)
@@ -1044,7 +1050,7 @@ namespace ompl_manip
                 throw ScenarioError(formatError(path.string(), "seed",
                                                 "expected an integer between 1 and " + std::to_string(ScenarioLimits::maxSeed) +
                                                     " (decimal digits, no sign, no leading zero), got",
-                                                n.IsScalar() ? n.Scalar() : std::string("a ") + (n.IsSequence() ? "list" : "map"),
+                                                describeNode(n),
                                                 "", n.Mark().is_null() ? -1 : n.Mark().line + 1));
             return *seed;
         }

@@ -7,12 +7,16 @@
 #include <boost/math/constants/constants.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <sstream>
+#include <unordered_map>
 
 namespace ompl_manip
 {
@@ -35,6 +39,14 @@ namespace ompl_manip
                 std::ostringstream s;
                 s.precision(std::numeric_limits<double>::max_digits10 - 2);
                 s << "(" << v.x() << " " << v.y() << " " << v.z() << ")";
+                return s.str();
+            }
+
+            std::string formatNumber(double v)
+            {
+                std::ostringstream s;
+                s.precision(std::numeric_limits<double>::max_digits10 - 2);
+                s << v;
                 return s.str();
             }
 
@@ -127,8 +139,9 @@ namespace ompl_manip
             class DocumentationParser
             {
             public:
-                DocumentationParser(const std::string &source, const std::set<std::string> &links)
-                  : source_(source), links_(links)
+                DocumentationParser(const std::string &source, const std::set<std::string> &links,
+                                    const std::string &urdfRobot)
+                  : source_(source), links_(links), urdfRobot_(urdfRobot)
                 {
                 }
 
@@ -143,6 +156,10 @@ namespace ompl_manip
                         fail(root, "<" + std::string(root->Name()) + ">",
                              "the root element is <" + std::string(root->Name()) + ">, expected <robot>");
                     doc.robot = requiredName(root, "<robot>");
+                    if (!urdfRobot_.empty() && doc.robot != urdfRobot_)
+                        fail(root, "<robot name=\"" + doc.robot + "\">",
+                             "the robot name \"" + doc.robot + "\" is not the URDF's robot name \"" + urdfRobot_ +
+                                 "\": this documentation is for another model");
 
                     std::map<std::string, int> grippers, handles, contacts;
                     for (const tinyxml2::XMLElement *e = root->FirstChildElement(); e; e = e->NextSiblingElement())
@@ -182,6 +199,9 @@ namespace ompl_manip
                                                      "\">";
                             checkLink(e, pair, "link1", link1);
                             checkLink(e, pair, "link2", link2);
+                            if (link1 == link2)
+                                fail(e, pair, "link1 and link2 are the same link \"" + link1 +
+                                                  "\": a link cannot be disabled against itself");
                             doc.disabledCollisions.emplace_back(link1, link2);
                         }
                         // Any other SRDF element (group, end_effector, virtual_joint, group_state,
@@ -229,6 +249,9 @@ namespace ompl_manip
                                        std::map<std::string, int> &seen) const
                 {
                     const std::string name = requiredName(e, element);
+                    const std::string problem = invalidNameReason(name);
+                    if (!problem.empty())
+                        fail(e, element, std::string(kind) + " name \"" + name + "\" " + problem);
                     auto it = seen.find(name);
                     if (it != seen.end())
                         fail(e, element, std::string("duplicate ") + kind + " name \"" + name +
@@ -261,6 +284,9 @@ namespace ompl_manip
                         fail(e, element, "clearance \"" + std::string(text) + "\" must be > 0");
                     if (!required && value < 0.0)
                         fail(e, element, "clearance \"" + std::string(text) + "\" must be >= 0");
+                    if (value > DocumentationLimits::maxClearance)
+                        fail(e, element, "clearance \"" + std::string(text) + "\" is more than the maximum " +
+                                             formatNumber(DocumentationLimits::maxClearance) + " m");
                     return value;
                 }
 
@@ -418,6 +444,7 @@ namespace ompl_manip
 
                 const std::string &source_;
                 const std::set<std::string> &links_;
+                const std::string &urdfRobot_;
             };
 
             std::string malformed(const std::string &source, const tinyxml2::XMLDocument &doc)
@@ -481,6 +508,31 @@ namespace ompl_manip
             return c / static_cast<double>(vertices.size());
         }
 
+        std::string invalidNameReason(const std::string &name)
+        {
+            if (name.empty())
+                return "is empty";
+            for (std::size_t i = 0; i < name.size(); ++i)
+            {
+                const unsigned char c = static_cast<unsigned char>(name[i]);
+                if (c < 0x20 || c == 0x7f)
+                {
+                    std::ostringstream s;
+                    s << "contains the control character 0x" << std::hex << static_cast<int>(c) << " at position "
+                      << std::dec << i;
+                    return s.str();
+                }
+                if (std::strchr("></|,:", static_cast<char>(c)))
+                    return std::string("contains '") + static_cast<char>(c) +
+                           "', which separates the names in the graph's state and transition names "
+                           "(\"model/gripper > model/handle, ... | pregrasp : context\")";
+            }
+            if (std::isspace(static_cast<unsigned char>(name.front())) ||
+                std::isspace(static_cast<unsigned char>(name.back())))
+                return "starts or ends with whitespace";
+            return "";
+        }
+
         void checkContactPolygon(const ContactSurface &contact, const std::string &where)
         {
             const std::vector<Eigen::Vector3d> &v = contact.vertices;
@@ -493,10 +545,54 @@ namespace ompl_manip
             {
                 if (!v[i].allFinite())
                     fail("vertex " + std::to_string(i) + " " + formatVector(v[i]) + " is not finite");
-                for (std::size_t j = 0; j < i; ++j)
-                    if ((v[i] - v[j]).norm() <= VERTEX_EQUALITY_TOLERANCE)
-                        fail("vertices " + std::to_string(j) + " and " + std::to_string(i) + " are equal " +
+                if (v[i].cwiseAbs().maxCoeff() > DocumentationLimits::maxCoordinate)
+                    fail("vertex " + std::to_string(i) + " " + formatVector(v[i]) +
+                         " is out of range: every coordinate must be at most " +
+                         formatNumber(DocumentationLimits::maxCoordinate) + " m in magnitude");
+            }
+
+            // Equal vertices, in O(n) expected time: a hash grid of cells of the tolerance's size,
+            // where two vertices closer than the tolerance are in the same or adjacent cells.
+            // The coordinates are bounded, so the cell indices fit in 64 bits.
+            {
+                struct CellHash
+                {
+                    std::size_t operator()(const std::array<std::int64_t, 3> &c) const
+                    {
+                        std::size_t h = 1469598103934665603ull;
+                        for (std::int64_t x : c)
+                            h = (h ^ static_cast<std::size_t>(x)) * 1099511628211ull;
+                        return h;
+                    }
+                };
+                std::unordered_map<std::array<std::int64_t, 3>, std::vector<std::size_t>, CellHash> grid;
+                grid.reserve(n);
+                auto cellOf = [](const Eigen::Vector3d &p) {
+                    return std::array<std::int64_t, 3>{
+                        static_cast<std::int64_t>(std::floor(p.x() / VERTEX_EQUALITY_TOLERANCE)),
+                        static_cast<std::int64_t>(std::floor(p.y() / VERTEX_EQUALITY_TOLERANCE)),
+                        static_cast<std::int64_t>(std::floor(p.z() / VERTEX_EQUALITY_TOLERANCE))};
+                };
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    const std::array<std::int64_t, 3> c = cellOf(v[i]);
+                    std::size_t first = n;  // the lowest index equal to vertex i
+                    for (std::int64_t dx = -1; dx <= 1; ++dx)
+                        for (std::int64_t dy = -1; dy <= 1; ++dy)
+                            for (std::int64_t dz = -1; dz <= 1; ++dz)
+                            {
+                                auto it = grid.find({c[0] + dx, c[1] + dy, c[2] + dz});
+                                if (it == grid.end())
+                                    continue;
+                                for (std::size_t j : it->second)
+                                    if (j < first && (v[i] - v[j]).norm() <= VERTEX_EQUALITY_TOLERANCE)
+                                        first = j;
+                            }
+                    if (first < n)
+                        fail("vertices " + std::to_string(first) + " and " + std::to_string(i) + " are equal " +
                              formatVector(v[i]));
+                    grid[c].push_back(i);
+                }
             }
 
             const Eigen::Vector3d area = vectorArea(v);
@@ -529,8 +625,10 @@ namespace ompl_manip
                 fail(s.str());
             }
 
-            // Strict convexity: every turn is to the same side as the normal (the right-hand rule
-            // on the vertex order), none is straight, and the polygon winds exactly once.
+            // Strict convexity in O(n): every turn is to the same side as the normal (the
+            // right-hand rule on the vertex order), none is straight, and the polygon winds
+            // exactly once. A closed polygon that turns the same way at every vertex and winds
+            // once is simple and convex, so no pair of edges needs to be compared.
             double turning = 0.0;
             for (std::size_t i = 0; i < n; ++i)
             {
@@ -556,15 +654,16 @@ namespace ompl_manip
         }
 
         Documentation parseDocumentationString(const std::string &xml, const std::string &sourceName,
-                                               const std::set<std::string> &links)
+                                               const std::set<std::string> &links, const std::string &urdfRobot)
         {
             tinyxml2::XMLDocument doc;
             if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
                 throw DocumentationError(malformed(sourceName, doc));
-            return DocumentationParser(sourceName, links).parse(doc);
+            return DocumentationParser(sourceName, links, urdfRobot).parse(doc);
         }
 
-        Documentation parseDocumentationFile(const std::string &file, const std::set<std::string> &links)
+        Documentation parseDocumentationFile(const std::string &file, const std::set<std::string> &links,
+                                             const std::string &urdfRobot)
         {
             tinyxml2::XMLDocument doc;
             const tinyxml2::XMLError status = doc.LoadFile(file.c_str());
@@ -574,7 +673,7 @@ namespace ompl_manip
                 throw DocumentationError(file + ": cannot read the documentation file: " + doc.ErrorStr());
             if (status != tinyxml2::XML_SUCCESS)
                 throw DocumentationError(malformed(file, doc));
-            return DocumentationParser(file, links).parse(doc);
+            return DocumentationParser(file, links, urdfRobot).parse(doc);
         }
     }  // namespace affordance
 }  // namespace ompl_manip

@@ -22,6 +22,37 @@
  * accepted and ignored. The outward normal of a contact polygon follows the right-hand rule on
  * its vertex order (counter-clockwise seen from outside the body). Any malformed or
  * inconsistent element throws DocumentationError naming the file, the element and the value.
+ *
+ * Validated (the ranges are in DocumentationLimits)
+ *  - Numbers are decimals (no nan, inf, hexadecimal or empty text). Vectors have 3 numbers.
+ *  - <robot name> is given. When the URDF's robot name is passed to the parser, the two names
+ *    are equal (model::urdfRobotName reads it): a documentation written for another model is
+ *    refused.
+ *  - Gripper, handle and contact names are non-empty, unique per kind, and usable in the names
+ *    GraphFactory builds ("model/gripper > model/handle, ... | pregrasp : context", "g < h",
+ *    "loop | ..."). So they contain none of '>', '<', '/', '|', ',', ':' and no control
+ *    character (newline, tab, ...), and they neither start nor end with a space
+ *    (invalidNameReason).
+ *  - Clearances: a gripper's and a handle's are required, > 0 and <= maxClearance. A contact's
+ *    is optional (default 0), >= 0 and <= maxClearance.
+ *  - Every referenced link is a link of the URDF (when the parser is given its links).
+ *    <disable_collisions> names two different links.
+ *  - Contact polygons (checkContactPolygon): at least 3 vertices, finite coordinates of
+ *    magnitude <= maxCoordinate, no two vertices equal, non-zero area, planar within 1e-6 m,
+ *    strictly convex in the given order and winding once. The check costs O(n) expected time
+ *    for n vertices (a hash grid finds equal vertices; consecutive turns and the total turning
+ *    angle give convexity).
+ *  - On the device (affordance::addDocumentationFrames and documentationFrames): the contact
+ *    polygon is near its link and faces away from it. The link's collision elements are taken
+ *    as their axis-aligned bounding boxes in the link frame. Primitives are bounded exactly.
+ *    A mesh is read to bound its vertices, and a mesh that cannot be read counts as its
+ *    origin. Every vertex must lie within maxContactDistance of one of these boxes (of the
+ *    link origin if the link has no collision geometry). The outward normal must point away
+ *    from the centre of the box nearest the polygon's centroid: normal · (centroid - centre)
+ *    > 0. Ties go to the box whose centre is nearest. A link without collision geometry has
+ *    no side to face, so only the distance is checked. The nearest element, not the whole
+ *    link, decides the side, so that the floor of an open box (whose walls rise above it)
+ *    faces up into the box.
  */
 #ifndef OMPL_MANIP_AFFORDANCE_DOCUMENTATION_
 #define OMPL_MANIP_AFFORDANCE_DOCUMENTATION_
@@ -103,15 +134,36 @@ namespace ompl_manip
             std::vector<std::pair<std::string, std::string>> disabledCollisions;  ///< link pairs
         };
 
+        /** \brief The physical ranges of a documentation (see the file's comment). */
+        struct DocumentationLimits
+        {
+            /** Largest clearance of a gripper, handle or contact (m). */
+            static constexpr double maxClearance = 1.0;
+            /** Largest distance of a contact vertex to its link's collision geometry (m). */
+            static constexpr double maxContactDistance = 2.0;
+            /** Largest magnitude of a contact vertex coordinate in its link frame (m), as for URDF
+                lengths (model::UrdfLimits::maxLength). */
+            static constexpr double maxCoordinate = 1e3;
+        };
+
         /** \brief Read a documentation file. If `links` is not empty, every referenced link must be in it
-            (the URDF's link names), else DocumentationError. */
-        Documentation parseDocumentationFile(const std::string &file, const std::set<std::string> &links = {});
+            (the URDF's link names). If `urdfRobot` is not empty, the <robot name> must equal it (the
+            URDF's robot name, model::urdfRobotName). Otherwise DocumentationError. */
+        Documentation parseDocumentationFile(const std::string &file, const std::set<std::string> &links = {},
+                                             const std::string &urdfRobot = "");
         /** \brief Same from a string; `sourceName` stands for the file in messages. */
         Documentation parseDocumentationString(const std::string &xml, const std::string &sourceName,
-                                               const std::set<std::string> &links = {});
+                                               const std::set<std::string> &links = {},
+                                               const std::string &urdfRobot = "");
 
-        /** \brief Check a contact polygon: at least 3 vertices, no two equal, all in one plane
-            (within 1e-6 m) and strictly convex in the given order. Throws DocumentationError that
+        /** \brief Why `name` cannot name a gripper, handle or contact; empty if it can. The name must
+            not be empty, must contain none of '>', '<', '/', '|', ',', ':' and no control
+            character, and must not start or end with whitespace. */
+        std::string invalidNameReason(const std::string &name);
+
+        /** \brief Check a contact polygon: at least 3 vertices with finite coordinates of magnitude
+            <= DocumentationLimits::maxCoordinate, no two equal, all in one plane (within 1e-6 m),
+            strictly convex in the given order. O(n) expected time. Throws DocumentationError that
             names `where` (file and element). */
         void checkContactPolygon(const ContactSurface &contact, const std::string &where);
     }  // namespace affordance

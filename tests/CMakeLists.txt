@@ -119,3 +119,21 @@ target_link_libraries(test_path_checker PRIVATE ompl_manip_path_checker)
 ompl_manip_add_test(test_interrupt test_interrupt.cpp)
 # collision layer, bad input: malformed meshes, scales, primitive sizes, COLLADA node graphs
 ompl_manip_add_test(test_mesh_validation test_mesh_validation.cpp)
+
+# The bad-input corpus (issue 12; tests/fuzz/mutations.py): several hundred mutated scenario,
+# URDF, documentation and mesh files, generated in the build tree, each through
+# `ompl-manip graph`: a named error (file, element, value) or a documented acceptance, never a
+# crash, a hang or a sanitizer report. Under the sanitizers, every third case (the same code
+# paths, a third of the time).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+if(OMPL_MANIP_SANITIZE)
+  set(corpus_stride 3)
+else()
+  set(corpus_stride 1)
+endif()
+add_test(NAME BadInputCorpus.EveryMutationIsANamedErrorOrADocumentedAcceptance
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/mutations.py check ${PROJECT_SOURCE_DIR}
+                 $<TARGET_FILE:ompl-manip> ${CMAKE_CURRENT_BINARY_DIR}/bad_input_corpus
+                 --stride ${corpus_stride} --jobs 2)
+set_tests_properties(BadInputCorpus.EveryMutationIsANamedErrorOrADocumentedAcceptance PROPERTIES
+                     TIMEOUT 1500 RUN_SERIAL TRUE)

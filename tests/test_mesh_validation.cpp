@@ -17,6 +17,7 @@
 
 using namespace ompl_manip;
 using testing::HasSubstr;
+using testing::AnyOf;
 
 namespace
 {
@@ -310,12 +311,12 @@ TEST(MeshValidation, ScalesOutOfRange)
         EXPECT_THAT(e, HasSubstr(c.expected));
         EXPECT_THAT(e, HasSubstr("[1e-06, 1000]"));
     }
-    // The same through a URDF: the link and which <collision> are named.
+    // The same through a URDF: the URDF loader refuses it first (model::UrdfLimits), naming the
+    // link, which <collision> and the attribute.
     const std::string dir = testDir();
     const std::string e = sceneError("<mesh filename='tet.obj' scale='1e300 1 1'/>", dir);
-    EXPECT_THAT(e, HasSubstr("link 'thing/body', <collision> 2 of 2"));
-    EXPECT_THAT(e, HasSubstr("tet.obj"));
-    EXPECT_THAT(e, HasSubstr("component x = 1e+300"));
+    EXPECT_THAT(e, HasSubstr("link 'body' <collision> 2"));
+    EXPECT_THAT(e, HasSubstr("scale=\"1e300 1 1\" is out of range"));
     // The bounds themselves load.
     EXPECT_EQ(collision::loadTriangleMesh(obj, Eigen::Vector3d(1e3, -1e-3, 0.5)).triangles.size(), 4u);
 }
@@ -371,27 +372,31 @@ TEST(MeshValidation, NegativeScaleMirrorsAndKeepsTrianglesOutward)
 
 TEST(MeshValidation, PrimitiveSizesOutOfRange)
 {
+    // Through a URDF, the URDF loader refuses what is outside (0, 1000] m first (its message quotes
+    // the attribute); the collision scene refuses what is left below 1e-6 m (its message formats the
+    // value). Either names the link, which <collision> and the value.
     const struct
     {
-        std::string geometry, expected;
+        std::string geometry, scene, urdf;
     } cases[] = {
-        {"<cylinder radius='1e308' length='1'/>", "<cylinder radius> = 1e+308"},
-        {"<cylinder radius='0.1' length='0'/>", "<cylinder length> = 0"},
-        {"<cylinder radius='1e-9' length='0.1'/>", "<cylinder radius> = 1e-09"},
-        {"<sphere radius='1e-7'/>", "<sphere radius> = 1e-07"},
-        {"<sphere radius='1001'/>", "<sphere radius> = 1001"},
-        {"<box size='0.1 1e6 0.1'/>", "<box size> y = 1e+06"},
-        {"<box size='0.1 0.1 0'/>", "<box size> z = 0"},
-        // (Negative, non-finite and all-zero sizes are refused before, by the URDF loader.)
+        {"<cylinder radius='1e308' length='1'/>", "<cylinder radius> = 1e+308", "radius=\"1e308\""},
+        {"<cylinder radius='0.1' length='0'/>", "<cylinder length> = 0", "length=\"0\""},
+        {"<cylinder radius='1e-9' length='0.1'/>", "<cylinder radius> = 1e-09", "radius=\"1e-9\""},
+        {"<sphere radius='1e-7'/>", "<sphere radius> = 1e-07", "radius=\"1e-7\""},
+        {"<sphere radius='1001'/>", "<sphere radius> = 1001", "radius=\"1001\""},
+        {"<box size='0.1 1e6 0.1'/>", "<box size> y = 1e+06", "size=\"0.1 1e6 0.1\""},
+        {"<box size='0.1 0.1 0'/>", "<box size> z = 0", "size=\"0.1 0.1 0\""},
     };
     for (const auto &c : cases)
     {
         const std::string e = sceneError(c.geometry);
-        EXPECT_THAT(e, HasSubstr("thing/body")) << c.geometry;
-        EXPECT_THAT(e, HasSubstr(c.expected)) << c.geometry;
-        EXPECT_THAT(e, HasSubstr("[1e-06, 1000] m")) << c.geometry;
-        EXPECT_THAT(e, HasSubstr("<collision> 2 of 2")) << c.geometry;
+        EXPECT_THAT(e, HasSubstr("body")) << c.geometry;
+        EXPECT_THAT(e, AnyOf(HasSubstr(c.scene), HasSubstr(c.urdf))) << c.geometry;
+        EXPECT_THAT(e, AnyOf(HasSubstr("[1e-06, 1000] m"), HasSubstr("<= 1000 m"))) << c.geometry;
+        EXPECT_THAT(e, HasSubstr("<collision> 2")) << c.geometry;
     }
+    // The collision scene's own check, for what passes the URDF loader.
+    EXPECT_THAT(sceneError("<sphere radius='1e-7'/>"), HasSubstr("<collision> 2 of 2"));
     // The bounds themselves are accepted.
     EXPECT_NO_THROW(sceneOf("<box size='1e-6 1e3 0.5'/>", "."));
 }

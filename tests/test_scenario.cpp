@@ -655,11 +655,11 @@ TEST_F(ScenarioTest, InvalidUrdfOrDocumentation)
     EXPECT_THAT(worldErrorOf(yaml), AllOf(HasSubstr(source + ": models[3].urdf: "), HasSubstr("cannot load"),
                                           HasSubstr("ball.srdf\""), HasSubstr("(line 17)")));
 
-    // The UR5's documentation on the ball: its gripper link is not a link of ball.urdf.
+    // The UR5's documentation on the ball: written for another robot (its name is the URDF's).
     yaml = scenarioWith({});
     yaml.replace(yaml.find("documentation: ball.srdf"), 24, "documentation: ur5.srdf");
     EXPECT_THAT(worldErrorOf(yaml), AllOf(HasSubstr(source + ": models[3].documentation: "), HasSubstr("ur5.srdf\""),
-                                          HasSubstr("gripper_link")));
+                                          HasSubstr("the robot name \"ur5\" is not the URDF's robot name \"ball\"")));
 }
 
 TEST_F(ScenarioTest, StartWithoutObjectPose)

@@ -306,11 +306,16 @@ namespace ompl_manip
                         if (!file || splitWhitespace(file).empty())
                             error(at + " has no filename" + lineOf(shape));
                         Eigen::Vector3d scale;
+                        // A negative factor mirrors the mesh (the mesh loader keeps its triangles
+                        // facing outwards): allowed, as a magnitude within the range.
                         if (vector3(shape, "scale", at, scale) &&
-                            (!(scale.minCoeff() > 0.0) || scale.maxCoeff() > UrdfLimits::maxMeshScale))
+                            (!(scale.cwiseAbs().minCoeff() >= UrdfLimits::minMeshScale) ||
+                             scale.cwiseAbs().maxCoeff() > UrdfLimits::maxMeshScale))
                             error(at + " scale=\"" + shape->Attribute("scale") +
-                                  "\" is out of range: every factor must be > 0 and <= " +
-                                  formatNumber(UrdfLimits::maxMeshScale) + lineOf(shape));
+                                  "\" is out of range: every factor must have an absolute value in [" +
+                                  formatNumber(UrdfLimits::minMeshScale) + ", " +
+                                  formatNumber(UrdfLimits::maxMeshScale) + "] (a negative one mirrors the mesh)" +
+                                  lineOf(shape));
                     }
                     else
                         error(at + " is not a known geometry (box, cylinder, sphere, mesh)" + lineOf(shape));

@@ -1,6 +1,7 @@
 #include "ompl_manip/tools/Scenario.h"
 
 #include "ompl_manip/collision/CollisionChecker.h"
+#include "ompl_manip/model/UrdfLoader.h"
 #include "ompl_manip/planners/ContinuousRRT.h"
 #include "ompl_manip/planners/Interruptible.h"
 #include "ompl_manip/planners/MRRT.h"
@@ -1175,7 +1176,7 @@ namespace ompl_manip
                         links.insert(link.name.substr(prefix.size()));
                 try
                 {
-                    docs[i] = affordance::parseDocumentationFile(m.documentation, links);
+                    docs[i] = affordance::parseDocumentationFile(m.documentation, links, model::urdfRobotName(m.urdf));
                     affordance::addDocumentationFrames(builder, m.name, docs[i]);
                 }
                 catch (const std::exception &e)

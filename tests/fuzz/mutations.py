@@ -495,10 +495,13 @@ def mesh_cases(src):
                            dae(nodes=self_cycle, instance='<instance_node url="#a"/>')))
     cases.append(mesh_case("mesh_dae_not_xml", "error", "top.dae", "<COLLADA><library"))
     good_stl = stl_ascii(BOX_TRIS)
-    for scale in ["1e300 1 1", "1e-300 1 1", "1e6 1 1", "0 1 1", "nan 1 1", "1 1", "a b c"]:
-        cases.append(mesh_case("mesh_scale_%s" % slug(scale), "error", "top.stl", good_stl, None, scale))
-    # A handedness flip: refused or handled (documented either way).
-    cases.append(mesh_case("mesh_scale_negative", "either", "top.stl", good_stl, None, "-1 1 1"))
+    # Scales are the URDF's: the error names the URDF, the link and the attribute.
+    for scale in ["1e300 1 1", "1e-300 1 1", "1e6 1 1", "0 1 1", "nan 1 1", "1 1", "a b c", "-2000 1 1"]:
+        c = mesh_case("mesh_scale_%s" % slug(scale), "error", "top.stl", good_stl, None, scale)
+        c.file, c.names = "table.urdf", ["base_link", "scale"]
+        cases.append(c)
+    # A handedness flip: handled (the mesh loader keeps the triangles facing outwards).
+    cases.append(mesh_case("mesh_scale_negative", "accept", "top.stl", good_stl, None, "-1 1 1"))
     # Control: the generated meshes themselves load.
     cases.append(mesh_case("mesh_stl_valid", "accept", "top.stl", good_stl))
     cases.append(mesh_case("mesh_dae_valid", "accept", "top.dae", dae()))

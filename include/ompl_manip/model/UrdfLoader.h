@@ -26,7 +26,8 @@
  *    |xyz| <= maxLength and |rpy| <= maxAngle component-wise.
  *  - Geometry (<collision> and <visual>): exactly one of <box size>, <cylinder radius length>,
  *    <sphere radius> and <mesh filename scale>. Every size is > 0 and <= maxLength. A mesh has
- *    a non-empty filename and a scale of 3 numbers in (0, maxMeshScale]. A collision mesh file
+ *    a non-empty filename and a scale of 3 numbers of magnitude in [minMeshScale, maxMeshScale]
+ *    (a negative factor mirrors the mesh: collision::loadMesh keeps its triangles facing outwards). A collision mesh file
  *    must exist. A visual mesh is not opened.
  *  - Inertial: <mass value> is finite, >= 0 and <= maxMass. The six <inertia> values are finite
  *    and |I_ij| <= maxInertia. The matrix is symmetric by construction (URDF gives six values).
@@ -62,7 +63,8 @@ namespace ompl_manip
             static constexpr double maxLength = 1e3;
             /** Largest angle (rad): origin rpy, revolute joint limits. */
             static constexpr double maxAngle = 1e3;
-            /** Largest mesh scale factor. */
+            /** Smallest and largest magnitude of a mesh scale factor (a negative factor mirrors). */
+            static constexpr double minMeshScale = 1e-6;
             static constexpr double maxMeshScale = 1e3;
             /** Largest link mass (kg). */
             static constexpr double maxMass = 1e6;

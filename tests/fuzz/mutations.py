@@ -72,14 +72,14 @@ start:
     ball: {{xyz: {ball_start_xyz}}}
 goal:
   joints:
-    ur5/shoulder_pan_joint: 0.0
+    ur5/shoulder_pan_joint: {pan_goal}
     ur5/shoulder_lift_joint: -1.7
     ur5/elbow_joint: 1.7
     ur5/wrist_1_joint: -1.57
     ur5/wrist_2_joint: -1.57
     ur5/wrist_3_joint: 0.0
   objects:
-    ball: {{grasp: "ur5/gripper > ball/handle"}}
+    ball: {goal_ball}
 planners:
   - {{name: {planner_name}, type: MRRT, graph: waypoint, parameters: {{local_targets: 1, range: {range}{planner_extra}}}}}
 time_limit: {time_limit}
@@ -100,6 +100,8 @@ DEFAULTS = {
     "collision_step": "0.02",
     "max_points": "100",
     "pan_start": "-0.6",
+    "pan_goal": "0.0",
+    "goal_ball": '{grasp: "ur5/gripper > ball/handle"}',
     "ball_start_xyz": "[0.35, 0.0, 0.802]",
     "planner_name": "MRRT_waypoint",
     "range": "0.35",
@@ -191,6 +193,22 @@ def urdf_cases(src):
                                 o = ET.SubElement(col, "origin")
                             o.set(attr, v)
                         cases.append(xml_edit(c, fname, fn))
+        # Visual primitives: urdfdom drops everything after a malformed element, <collision>
+        # included, so a bad <visual> must not pass either.
+        for link in root.iter("link"):
+            lname = link.get("name")
+            for vi, vis in enumerate(link.findall("visual")[:2]):
+                shape = list(vis.find("geometry"))[0]
+                attr = {"cylinder": "radius", "sphere": "radius", "box": "size"}.get(shape.tag)
+                if attr is None:
+                    continue
+                for v in (["nan", "-0.1", "abc", "1e308", ""] if attr != "size" else ["0.1 0.1", "0.1 nan 0.1", ""]):
+                    c = Case("urdf_%s_%s_vis%d_%s_%s" % (model, lname, vi, attr, slug(v)), "error", fname,
+                             [lname], v if v.strip() and " " not in v else None)
+
+                    def fn(r, lname=lname, vi=vi, tag=shape.tag, attr=attr, v=v):
+                        find_link(r, lname).findall("visual")[vi].find("geometry").find(tag).set(attr, v)
+                    cases.append(xml_edit(c, fname, fn))
         # Inertial elements.
         for link in root.iter("link"):
             lname = link.get("name")
@@ -245,7 +263,9 @@ def urdf_cases(src):
         muts = [("limit", "lower", "nan"), ("limit", "upper", "inf"), ("limit", "lower", "abc"),
                 ("limit", "velocity", "-1"), ("limit", "effort", "nan"), ("axis", "xyz", "0 0 0"),
                 ("axis", "xyz", "nan 0 1"), ("origin", "rpy", "nan 0 0"), ("origin", "xyz", "0 0 1e308"),
-                ("limit", "swap", "")]
+                ("limit", "swap", ""), ("limit", "effort", "abc"), ("limit", "velocity", "0"),
+                ("limit", "lower", "-1e308"), ("origin", "xyz", "nan 0 0"), ("axis", "xyz", "1 0"),
+                ("origin", "rpy", "0 0"), ("limit", "upper", "")]
         for tag, attr, v in muts:
             c = Case("urdf_ur5_%s_%s_%s_%s" % (jname, tag, attr, slug(v)), "error", fname, [jname],
                      v if v and " " not in v else None)
@@ -557,6 +577,15 @@ def scenario_cases():
         sc("scenario_ur5_rpy_%s" % slug(v), "ur5_rpy", v, ["ur5", "rpy"])
     for v in [".nan", ".inf", "100", "abc"]:
         sc("scenario_start_joint_%s" % slug(v), "pan_start", v, ["shoulder_pan_joint"])
+    for v in [".nan", ".inf", "100", "abc", "[0.1]"]:
+        sc("scenario_goal_joint_%s" % slug(v), "pan_goal", v, ["shoulder_pan_joint"])
+    for v, names in [('{grasp: "ur5/gripper > ball/nohandle"}', ["nohandle"]),
+                     ('{grasp: "ur5/nogripper > ball/handle"}', ["nogripper"]),
+                     ('{grasp: "ur5/gripper ball/handle"}', ["grasp"]),
+                     ('{grasp: ""}', ["grasp"]), ("{xyz: [.nan, 0, 0.8]}", ["xyz"]),
+                     ("{xyz: [0.35, 0.0, 1e308]}", ["xyz"]), ("{xyz: [0.3, 0.0, 0.79], rpy: [0, .inf, 0]}", ["rpy"]),
+                     ("{}", ["ball"]), ("{xyz: [5.0, 5.0, 5.0]}", ["ball"])]:
+        sc("scenario_goal_ball_%s" % slug(v)[:60], "goal_ball", v, names)
     for v in ["[.nan, 0.0, 0.802]", "[0.35, 0.0, 1e308]", "[0.35, 0.0]"]:
         sc("scenario_start_object_%s" % slug(v), "ball_start_xyz", v, ["ball"])
     for v in ["-1", "abc", ".nan"]:

@@ -45,6 +45,7 @@ find_package(yaml-cpp REQUIRED)
 
 set(OMPL_MANIP_SOURCES
   src/util/Interrupt.cpp
+  src/util/Text.cpp
   src/model/LieGroup.cpp
   src/model/ConfigurationSpace.cpp
   src/model/Device.cpp

@@ -1,6 +1,7 @@
 /* Object documentation (thesis Sec. 4.1): the SRDF-compatible reader of grippers, handles, contact
  * surfaces and disabled collision pairs. Every error names the file, the element and the value. */
 #include "ompl_manip/affordance/Documentation.h"
+#include "ompl_manip/util/Text.h"
 
 #include <tinyxml2.h>
 
@@ -24,6 +25,9 @@ namespace ompl_manip
     {
         namespace
         {
+            using util::parseStrictDouble;
+            using util::splitWhitespace;
+
             /* Two vertices closer than this are the same vertex (m). */
             constexpr double VERTEX_EQUALITY_TOLERANCE = 1e-9;
             /* Largest distance of a vertex to the plane of its polygon (m). */
@@ -48,77 +52,6 @@ namespace ompl_manip
                 s.precision(std::numeric_limits<double>::max_digits10 - 2);
                 s << v;
                 return s.str();
-            }
-
-            std::vector<std::string> splitWhitespace(const std::string &text)
-            {
-                std::vector<std::string> tokens;
-                std::string current;
-                for (char c : text)
-                {
-                    if (std::isspace(static_cast<unsigned char>(c)))
-                    {
-                        if (!current.empty())
-                            tokens.push_back(current);
-                        current.clear();
-                    }
-                    else
-                        current += c;
-                }
-                if (!current.empty())
-                    tokens.push_back(current);
-                return tokens;
-            }
-
-            /* A decimal number as in XML Schema's xs:double minus its special values: optional sign,
-               digits with at most one '.', optional exponent. No hexadecimal, no nan, no inf. */
-            bool parseStrictDouble(const std::string &token, double &value)
-            {
-                std::size_t i = 0;
-                const std::size_t n = token.size();
-                if (i < n && (token[i] == '+' || token[i] == '-'))
-                    ++i;
-                std::size_t digits = 0;
-                while (i < n && std::isdigit(static_cast<unsigned char>(token[i])))
-                {
-                    ++i;
-                    ++digits;
-                }
-                if (i < n && token[i] == '.')
-                {
-                    ++i;
-                    while (i < n && std::isdigit(static_cast<unsigned char>(token[i])))
-                    {
-                        ++i;
-                        ++digits;
-                    }
-                }
-                if (digits == 0)
-                    return false;
-                if (i < n && (token[i] == 'e' || token[i] == 'E'))
-                {
-                    ++i;
-                    if (i < n && (token[i] == '+' || token[i] == '-'))
-                        ++i;
-                    std::size_t exponentDigits = 0;
-                    while (i < n && std::isdigit(static_cast<unsigned char>(token[i])))
-                    {
-                        ++i;
-                        ++exponentDigits;
-                    }
-                    if (exponentDigits == 0)
-                        return false;
-                }
-                if (i != n)
-                    return false;
-                // The syntax is checked; strtod converts (the "C" locale is assumed, as by the rest
-                // of the library).
-                char *end = nullptr;
-                const double v = std::strtod(token.c_str(), &end);
-                if (end != token.c_str() + n || !std::isfinite(v))
-                    return false;
-                value = v;
-                return true;
             }
 
             bool parseStrictIndex(const std::string &token, std::size_t &value)

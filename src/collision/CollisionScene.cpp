@@ -1,6 +1,7 @@
 #include "ompl_manip/collision/CollisionScene.h"
 
 #include "ompl_manip/collision/MeshLoader.h"
+#include "ompl_manip/util/Text.h"
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -25,30 +26,17 @@ namespace ompl_manip
                 return a < b ? std::make_pair(a, b) : std::make_pair(b, a);
             }
 
-            /* The shortest decimal form that reads back as the same double. */
-            std::string num(double x)
-            {
-                char buffer[40];
-                for (int precision = 6; precision <= 17; ++precision)
-                {
-                    std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
-                    if (!std::isfinite(x) || std::strtod(buffer, nullptr) == x)
-                        break;
-                }
-                return buffer;
-            }
-
             std::string triple(const Eigen::Vector3d &v)
             {
-                return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
+                return util::shortestDecimal(v.x()) + " " + util::shortestDecimal(v.y()) + " " + util::shortestDecimal(v.z());
             }
 
             /* A primitive's size: finite and in the physical range of meshes (MeshLoader.h). */
             void checkSize(const std::string &where, const char *what, double value)
             {
                 if (!(std::isfinite(value) && value >= kMinPrimitiveSize && value <= kMaxPrimitiveSize))
-                    throw std::runtime_error(where + what + " = " + num(value) + " is not a length in [" +
-                                             num(kMinPrimitiveSize) + ", " + num(kMaxPrimitiveSize) + "] m");
+                    throw std::runtime_error(where + what + " = " + util::shortestDecimal(value) + " is not a length in [" +
+                                             util::shortestDecimal(kMinPrimitiveSize) + ", " + util::shortestDecimal(kMaxPrimitiveSize) + "] m");
             }
         }  // namespace
 

@@ -1,4 +1,5 @@
 #include "ompl_manip/collision/MeshLoader.h"
+#include "ompl_manip/util/Text.h"
 
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
@@ -30,27 +31,14 @@ namespace ompl_manip
     {
         namespace
         {
-            /* The shortest decimal form that reads back as the same double ("nan", "inf", "1e+300"). */
-            std::string num(double x)
-            {
-                char buffer[40];
-                for (int precision = 6; precision <= 17; ++precision)
-                {
-                    std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
-                    if (!std::isfinite(x) || std::strtod(buffer, nullptr) == x)
-                        break;
-                }
-                return buffer;
-            }
-
             std::string triple(double x, double y, double z)
             {
-                return "(" + num(x) + ", " + num(y) + ", " + num(z) + ")";
+                return "(" + util::shortestDecimal(x) + ", " + util::shortestDecimal(y) + ", " + util::shortestDecimal(z) + ")";
             }
 
             std::string range(double lo, double hi)
             {
-                return "[" + num(lo) + ", " + num(hi) + "]";
+                return "[" + util::shortestDecimal(lo) + ", " + util::shortestDecimal(hi) + "]";
             }
 
             std::string lower(std::string s)
@@ -378,8 +366,8 @@ namespace ompl_manip
                                                  ", translation " + triple(local(0, 3), local(1, 3), local(2, 3)) + ")");
                     if ((local.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-6)
                         throw std::runtime_error("mesh '" + file + "': the transform of " + nodeName(node) +
-                                                 " is not affine (last row " + num(local(3, 0)) + " " + num(local(3, 1)) +
-                                                 " " + num(local(3, 2)) + " " + num(local(3, 3)) + ")");
+                                                 " is not affine (last row " + util::shortestDecimal(local(3, 0)) + " " + util::shortestDecimal(local(3, 1)) +
+                                                 " " + util::shortestDecimal(local(3, 2)) + " " + util::shortestDecimal(local(3, 3)) + ")");
                     const Eigen::Matrix4d transform = parent * local;
                     if (node->mNumMeshes > 0)
                     {
@@ -415,7 +403,7 @@ namespace ompl_manip
                                     throw std::runtime_error(
                                         "mesh '" + file + "': vertex " + std::to_string(v) + " of mesh " +
                                         std::to_string(node->mMeshes[k]) + " lies at " + triple(x.x(), x.y(), x.z()) +
-                                        " after transforms and scale, beyond " + num(kMaxMeshCoordinate) + " m");
+                                        " after transforms and scale, beyond " + util::shortestDecimal(kMaxMeshCoordinate) + " m");
                                 out.vertices.push_back(x);
                             }
                             for (unsigned int f = 0; f < mesh->mNumFaces; ++f)
@@ -468,7 +456,7 @@ namespace ompl_manip
                 const Eigen::Vector3d size = hi - lo;
                 if (size.maxCoeff() < kMinMeshExtent)
                     throw std::runtime_error("mesh '" + file + "': its bounding box " + triple(size.x(), size.y(), size.z()) +
-                                             " m is smaller than " + num(kMinMeshExtent) + " m");
+                                             " m is smaller than " + util::shortestDecimal(kMinMeshExtent) + " m");
                 return out;
             }
         }  // namespace
@@ -479,7 +467,7 @@ namespace ompl_manip
             for (int i = 0; i < 3; ++i)
                 if (!std::isfinite(scale[i]) || std::abs(scale[i]) < kMinMeshScale || std::abs(scale[i]) > kMaxMeshScale)
                     throw std::runtime_error("mesh '" + file + "': scale " + triple(scale.x(), scale.y(), scale.z()) +
-                                             ": component " + axes[i] + " = " + num(scale[i]) +
+                                             ": component " + axes[i] + " = " + util::shortestDecimal(scale[i]) +
                                              " is not a number of absolute value in " +
                                              range(kMinMeshScale, kMaxMeshScale));
         }

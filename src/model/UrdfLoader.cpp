@@ -3,6 +3,7 @@
 #include "ompl_manip/model/UrdfLoader.h"
 
 #include "ompl_manip/model/Device.h"
+#include "ompl_manip/util/Text.h"
 
 #include <console_bridge/console.h>
 #include <tinyxml2.h>
@@ -33,6 +34,9 @@ namespace ompl_manip
     {
         namespace
         {
+            using util::parseStrictDouble;
+            using util::splitWhitespace;
+
             /* Collects what urdfdom reports through console_bridge while a model is parsed. */
             class CapturingHandler : public console_bridge::OutputHandler
             {
@@ -53,77 +57,6 @@ namespace ompl_manip
             {
                 static std::mutex m;
                 return m;
-            }
-
-            /* ------------------------------------------------------------------ numbers */
-
-            std::vector<std::string> splitWhitespace(const std::string &text)
-            {
-                std::vector<std::string> tokens;
-                std::string current;
-                for (char c : text)
-                {
-                    if (std::isspace(static_cast<unsigned char>(c)))
-                    {
-                        if (!current.empty())
-                            tokens.push_back(current);
-                        current.clear();
-                    }
-                    else
-                        current += c;
-                }
-                if (!current.empty())
-                    tokens.push_back(current);
-                return tokens;
-            }
-
-            /* A decimal number: optional sign, digits with at most one '.', optional exponent;
-               finite. No hexadecimal, no nan, no inf (the "C" locale is assumed). */
-            bool parseStrictDouble(const std::string &token, double &value)
-            {
-                std::size_t i = 0;
-                const std::size_t n = token.size();
-                if (i < n && (token[i] == '+' || token[i] == '-'))
-                    ++i;
-                std::size_t digits = 0;
-                while (i < n && std::isdigit(static_cast<unsigned char>(token[i])))
-                {
-                    ++i;
-                    ++digits;
-                }
-                if (i < n && token[i] == '.')
-                {
-                    ++i;
-                    while (i < n && std::isdigit(static_cast<unsigned char>(token[i])))
-                    {
-                        ++i;
-                        ++digits;
-                    }
-                }
-                if (digits == 0)
-                    return false;
-                if (i < n && (token[i] == 'e' || token[i] == 'E'))
-                {
-                    ++i;
-                    if (i < n && (token[i] == '+' || token[i] == '-'))
-                        ++i;
-                    std::size_t exponentDigits = 0;
-                    while (i < n && std::isdigit(static_cast<unsigned char>(token[i])))
-                    {
-                        ++i;
-                        ++exponentDigits;
-                    }
-                    if (exponentDigits == 0)
-                        return false;
-                }
-                if (i != n)
-                    return false;
-                char *end = nullptr;
-                const double v = std::strtod(token.c_str(), &end);
-                if (end != token.c_str() + n || !std::isfinite(v))
-                    return false;
-                value = v;
-                return true;
             }
 
             std::string formatNumber(double v)

@@ -1030,19 +1030,29 @@ namespace ompl_manip
             return static_cast<unsigned int>(x);
         }
 
+        namespace
+        {
+            /** The normalized absolute path of a scenario file and its text, or ScenarioError. */
+            std::pair<fs::path, std::string> readScenarioFile(const std::string &file)
+            {
+                std::error_code ec;
+                fs::path path = fs::absolute(fs::path(file), ec);
+                if (ec)
+                    path = fs::path(file);
+                path = path.lexically_normal();
+                std::ifstream in(path);
+                if (!in || fs::is_directory(path, ec))
+                    throw ScenarioError(path.string() + ": cannot read the scenario file \"" + file + "\"");
+                std::ostringstream text;
+                text << in.rdbuf();
+                return {path, text.str()};
+            }
+        }  // namespace
+
         unsigned int loadScenarioSeed(const std::string &file)
         {
-            std::error_code ec;
-            fs::path path = fs::absolute(fs::path(file), ec);
-            if (ec)
-                path = fs::path(file);
-            path = path.lexically_normal();
-            std::ifstream in(path);
-            if (!in || fs::is_directory(path, ec))
-                throw ScenarioError(path.string() + ": cannot read the scenario file \"" + file + "\"");
-            std::ostringstream text;
-            text << in.rdbuf();
-            const YAML::Node root = loadDocument(text.str(), path.string());
+            const auto [path, text] = readScenarioFile(file);
+            const YAML::Node root = loadDocument(text, path.string());
             if (!root.IsMap() || !root["seed"])
                 return Scenario().seed;  // loadScenario() reports what is wrong with the rest
             const YAML::Node n = root["seed"];
@@ -1058,17 +1068,8 @@ namespace ompl_manip
 
         Scenario loadScenario(const std::string &file)
         {
-            std::error_code ec;
-            fs::path path = fs::absolute(fs::path(file), ec);
-            if (ec)
-                path = fs::path(file);
-            path = path.lexically_normal();
-            std::ifstream in(path);
-            if (!in || fs::is_directory(path, ec))
-                throw ScenarioError(path.string() + ": cannot read the scenario file \"" + file + "\"");
-            std::ostringstream text;
-            text << in.rdbuf();
-            return parse(text.str(), path.string(), path.parent_path());
+            const auto [path, text] = readScenarioFile(file);
+            return parse(text, path.string(), path.parent_path());
         }
 
         Scenario loadScenarioString(const std::string &yaml, const std::string &sourceName, const std::string &directory)

@@ -75,7 +75,9 @@ set(OMPL_MANIP_SOURCES
   src/affordance/PlacementFunction.cpp
   src/affordance/GraphFactory.cpp
   src/tools/ManipulationProblem.cpp
-  src/tools/Scenario.cpp
+  src/tools/ScenarioReader.cpp
+  src/tools/ScenarioPlanners.cpp
+  src/tools/ScenarioWorld.cpp
   src/tools/BenchmarkRunner.cpp
 )
 function(ompl_manip_add_library NAME)
@@ -103,18 +105,23 @@ elseif(OMPL_MANIP_BUILD_BENCHMARKS)
   target_compile_definitions(ompl_manip_ndebug PUBLIC NDEBUG)
 endif()
 
-# The command-line program: plan, benchmark and draw the graphs of a scenario file.
-add_executable(ompl-manip src/tools/ompl_manip_main.cpp)
-target_link_libraries(ompl-manip PRIVATE ompl_manip yaml-cpp)
+# What the programs share and the library must not do (start processes: ompl_benchmark_statistics,
+# the plot script, Graphviz): src/cli/ExternalTools.h. The programs find the scripts next to them
+# (<exe>/../share/ompl_manip/scripts when installed or under build/benchmarks, <exe>/share/... for
+# build/ompl-manip): the build copies them to <build>/share/ompl_manip/scripts.
+find_package(Boost REQUIRED COMPONENTS program_options)
+add_library(ompl_manip_cli STATIC src/cli/ExternalTools.cpp)
+target_include_directories(ompl_manip_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+configure_file(benchmarks/scripts/plot_benchmark.py ${CMAKE_BINARY_DIR}/share/ompl_manip/scripts/plot_benchmark.py COPYONLY)
+
+# The command-line program: plan, benchmark, draw the graphs of a scenario file, list the planners.
+add_executable(ompl-manip src/cli/main.cpp)
+target_link_libraries(ompl-manip PRIVATE ompl_manip ompl_manip_cli Boost::program_options)
 # The same program without assertions, for `ompl-manip benchmark` runs (./run bench): a benchmark.
 if(OMPL_MANIP_BUILD_BENCHMARKS)
-  add_executable(ompl-manip-ndebug src/tools/ompl_manip_main.cpp)
-  target_link_libraries(ompl-manip-ndebug PRIVATE ompl_manip_ndebug yaml-cpp)
+  add_executable(ompl-manip-ndebug src/cli/main.cpp)
+  target_link_libraries(ompl-manip-ndebug PRIVATE ompl_manip_ndebug ompl_manip_cli Boost::program_options)
 endif()
-
-# The benchmark runner finds benchmarks/scripts/plot_benchmark.py in the source tree.
-set_property(SOURCE src/tools/BenchmarkRunner.cpp APPEND PROPERTY
-  COMPILE_DEFINITIONS OMPL_MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The demo scenes library is needed by benchmarks and tests too.
 if(TRUE)

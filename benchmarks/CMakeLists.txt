@@ -3,7 +3,7 @@
 # benchmark compiled with assertions.
 function(ompl_manip_add_benchmark NAME)
   add_executable(${NAME} ${ARGN})
-  target_link_libraries(${NAME} ompl_manip_demo_scenes_ndebug)
+  target_link_libraries(${NAME} ompl_manip_demo_scenes_ndebug ompl_manip_cli)
   target_compile_definitions(${NAME} PRIVATE NDEBUG)
   target_compile_options(${NAME} PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/common/NoAssertions.h)
 endfunction()

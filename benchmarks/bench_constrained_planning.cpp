@@ -69,6 +69,7 @@
  * = runs whose densified solution has at least one jump, max overrun = the largest
  * time − limit of any run (goal: ≤ 0.1 s), hung = runs killed.
  */
+#include "ExternalTools.h"
 #include "problems/ChainMazeProblems.h"
 #include "problems/ConstrainedProblems.h"
 #include "common/BenchmarkTools.h"
@@ -569,18 +570,7 @@ int main(int argc, char **argv)
 
     // The database (Planner Arena's format).
     const std::string db = out + "/bench_constrained_planning.db";
-    std::filesystem::remove(db);
-    if (std::system("command -v ompl_benchmark_statistics > /dev/null 2>&1") == 0)
-    {
-        std::string command = "ompl_benchmark_statistics";
-        for (const auto &log : logs)
-            command += " '" + log + "'";
-        command += " -d '" + db + "' > /dev/null";
-        if (std::system(command.c_str()) != 0)
-            std::cerr << "ompl_benchmark_statistics failed: " << command << "\n";
-    }
-    else
-        std::cerr << "ompl_benchmark_statistics not found (Debian package ompl-demos): no database written\n";
+    ompl_manip::cli::writeStatisticsDatabase(logs, db, std::cerr);
 
     // The table.
     std::cout << std::left << std::setw(14) << "problem" << std::setw(31) << "space" << std::right << std::setw(9)

@@ -9,7 +9,7 @@
  *   --output DIR   results directory (default results/; --out is accepted too)
  *   --problems L   comma-separated subset of planar,bottle,trivial (default all)
  *   --mrrt-only    on (a) and (b), benchmark MRRT alone (the baselines spend the whole limit)
- *   --no-plots     do not call benchmarks/scripts/plot_benchmark.py
+ *   --no-plots     do not call plot_benchmark.py (found as src/cli/ExternalTools.h says)
  *
  * Experiments (one ompl::tools::Benchmark each, names without spaces since
  * ompl_benchmark_statistics keeps only the last word of an experiment name):
@@ -47,6 +47,7 @@
  * solution), <problem>_<planner>_median_s (median solve time over all runs), mean node counts
  * <problem>_mrrt_mean_nodes, with <planner> one of mrrt, nocf, rrtconnect.
  */
+#include "ExternalTools.h"
 #include "ManipulationProblems.h"
 #include "common/BenchmarkTools.h"
 #include "common/ComparisonBenchmark.h"
@@ -319,36 +320,17 @@ namespace
 
     void writeDatabase(const std::vector<std::string> &logs, const std::string &db)
     {
-        std::filesystem::remove(db);  // ompl_benchmark_statistics appends to an existing database
-        if (std::system("command -v ompl_benchmark_statistics > /dev/null 2>&1") != 0)
-        {
-            std::cerr << "ompl_benchmark_statistics not found (Debian package ompl-demos): no database written\n";
-            return;
-        }
-        std::string command = "ompl_benchmark_statistics";
-        for (const auto &log : logs)
-            command += " '" + log + "'";
-        command += " -d '" + db + "' > /dev/null";
-        if (std::system(command.c_str()) != 0)
-            std::cerr << "ompl_benchmark_statistics failed: " << command << "\n";
+        ompl_manip::cli::writeStatisticsDatabase(logs, db, std::cerr);
     }
 
     void writePlots(const std::string &db, const std::string &prefix)
     {
         if (!std::filesystem::exists(db))
             return;
-        const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-        if (std::system((python + " -c 'import matplotlib' > /dev/null 2>&1").c_str()) != 0)
-        {
-            std::cerr << "python3 with matplotlib not found: no plots\n";
-            return;
-        }
-        const std::string script = std::string(OMPL_MANIP_SOURCE_DIR) + "/benchmarks/scripts/plot_benchmark.py";
-        const std::string command = python + " '" + script + "' '" + db + "' '" + prefix +
-                                    "' --property mrrt_nodes --property mrrt_projection_failures"
-                                    " --property mrrt_collisions > /dev/null";
-        if (std::system(command.c_str()) != 0)
-            std::cerr << "plot_benchmark.py failed: " << command << "\n";
+        ompl_manip::cli::runPlotScript(db,
+                                       {prefix, "--property", "mrrt_nodes", "--property", "mrrt_projection_failures",
+                                        "--property", "mrrt_collisions"},
+                                       {}, std::cerr);
     }
 
     void printTable(const std::vector<ProblemResult> &results)

@@ -103,6 +103,9 @@ ompl_manip_add_test(test_ompl_interfaces test_ompl_interfaces.cpp)
 add_dependencies(test_ompl_interfaces ompl-manip)
 target_compile_definitions(test_ompl_interfaces PRIVATE OMPL_MANIP_CLI="$<TARGET_FILE:ompl-manip>")
 ompl_manip_add_test(test_path_walker test_path_walker.cpp)
+# The programs' process and script helpers (src/cli/ExternalTools.h, not part of the library).
+ompl_manip_add_test(test_external_tools test_external_tools.cpp)
+target_link_libraries(test_external_tools PRIVATE ompl_manip_cli)
 
 # The independent path checker (tests/support/PathChecker.h): its own FK, FCL objects and
 # constraint residuals from the scenario, URDF and documentation files. It must never link

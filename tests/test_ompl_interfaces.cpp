@@ -16,7 +16,8 @@
 #include "PollBudget.h"
 
 #include <ompl_manip/planners/MRRT.h>
-#include <ompl_manip/tools/Scenario.h>
+#include <ompl_manip/tools/ScenarioPlanners.h>
+#include <ompl_manip/tools/ScenarioWorld.h>
 #include <ompl_manip/util/Interrupt.h>
 
 #include <ompl/geometric/PathSimplifier.h>

@@ -16,7 +16,8 @@
 
 #include <ompl_manip/collision/CollisionChecker.h>
 #include <ompl_manip/planners/MRRT.h>
-#include <ompl_manip/tools/Scenario.h>
+#include <ompl_manip/tools/ScenarioPlanners.h>
+#include <ompl_manip/tools/ScenarioWorld.h>
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>

@@ -4,7 +4,8 @@
 #include <ompl_manip/collision/CollisionChecker.h>
 #include <ompl_manip/graph/GraphStateSpace.h>
 #include <ompl_manip/planners/MRRT.h>
-#include <ompl_manip/tools/Scenario.h>
+#include <ompl_manip/tools/ScenarioPlanners.h>
+#include <ompl_manip/tools/ScenarioWorld.h>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/Console.h>
@@ -127,6 +128,8 @@ namespace
             tools::Scenario s = load(yaml);
             if (world)
                 tools::ScenarioWorld w(std::move(s));
+            else
+                tools::checkScenarioPlanners(s);
         }
         catch (const tools::ScenarioError &e)
         {

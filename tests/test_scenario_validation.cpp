@@ -3,7 +3,8 @@
  * the key path, the line and the value. The malformed scenarios are made here from
  * tests/data/tiny_ball.yaml by replacing one line (or appending one section). */
 #include <ompl_manip/tools/ManipulationProblem.h>
-#include <ompl_manip/tools/Scenario.h>
+#include <ompl_manip/tools/ScenarioPlanners.h>
+#include <ompl_manip/tools/ScenarioWorld.h>
 
 #include <ompl/util/Console.h>
 
@@ -81,6 +82,8 @@ namespace
             tools::Scenario s = tools::loadScenarioString(yaml, source, dataDir);
             if (world)
                 tools::ScenarioWorld w(std::move(s));
+            else
+                tools::checkScenarioPlanners(s);
         }
         catch (const tools::ScenarioError &e)
         {
@@ -249,21 +252,6 @@ TEST_F(ScenarioValidation, SeedsAreDecimalIntegersOfTheFullRange)
         EXPECT_THAT(msg, AllOf(HasSubstr(source + ": seed: "), HasSubstr(shown), HasSubstr("4294967295"),
                                HasSubstr(lineText(line))))
             << bad;
-        // The reader used before loading (to seed OMPL first) says the same.
-        const std::filesystem::path file =
-            std::filesystem::temp_directory_path() / ("ompl_manip_seed_" + std::to_string(::getpid()) + ".yaml");
-        std::ofstream(file) << yaml;
-        try
-        {
-            tools::loadScenarioSeed(file.string());
-            ADD_FAILURE() << bad << ": loadScenarioSeed accepted it";
-        }
-        catch (const tools::ScenarioError &e)
-        {
-            EXPECT_THAT(e.what(), AllOf(HasSubstr(file.string() + ": seed: "), HasSubstr(shown), HasSubstr(lineText(line))))
-                << bad;
-        }
-        std::filesystem::remove(file);
     }
     for (const unsigned long seed : {1ul, 999999999ul, 1000000000ul, 3000000000ul, 4294967295ul})
     {
@@ -272,7 +260,7 @@ TEST_F(ScenarioValidation, SeedsAreDecimalIntegersOfTheFullRange)
         EXPECT_EQ(s.seed, seed);
         EXPECT_EQ(tools::parseSeed(std::to_string(seed)), std::optional<unsigned int>(static_cast<unsigned int>(seed)));
     }
-    EXPECT_EQ(tools::loadScenarioSeed(dataDir + "/tiny_ball.yaml"), 1u);
+    EXPECT_EQ(tools::loadScenario(dataDir + "/tiny_ball.yaml").seed, 1u);
     EXPECT_FALSE(tools::parseSeed(" 1"));
     EXPECT_FALSE(tools::parseSeed("1 "));
 }

@@ -2,24 +2,19 @@
 
 #include "ompl_manip/planners/MRRT.h"
 #include "ompl_manip/tools/ComparisonBenchmark.h"
-#include "ompl_manip/tools/Scenario.h"
+#include "ompl_manip/tools/ScenarioPlanners.h"
+#include "ompl_manip/tools/ScenarioWorld.h"
 
 #include <ompl/util/RandomNumbers.h>
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <map>
 #include <memory>
 #include <stdexcept>
-
-#ifndef OMPL_MANIP_SOURCE_DIR
-#error "OMPL_MANIP_SOURCE_DIR (the source tree, for benchmarks/scripts/plot_benchmark.py) is not defined"
-#endif
 
 namespace ompl_manip
 {
@@ -30,20 +25,6 @@ namespace ompl_manip
             namespace ot = ompl::tools;
 
             const char *const plannerPrefixes[] = {"geometric_", "control_"};
-
-            /** A path as one word of a /bin/sh command line. */
-            std::string shellQuote(const std::string &text)
-            {
-                std::string out = "'";
-                for (char c : text)
-                    out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-                return out + "'";
-            }
-
-            bool commandExists(const std::string &name)
-            {
-                return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;
-            }
 
             std::string jsonNumber(double v)
             {
@@ -224,7 +205,6 @@ namespace ompl_manip
                                             "number of seconds, not " + toText(timeLimit));
             if (scenario.planners.empty())
                 throw std::invalid_argument("benchmark of '" + scenario.name + "': the scenario has no planner");
-            std::ostream &messages = options_.progress ? *options_.progress : std::cerr;
 
             if (options_.seed)
             {
@@ -361,45 +341,6 @@ namespace ompl_manip
             result.log = base + ".log";
             if (!merged->saveResultsToFile(result.log.c_str()))
                 throw std::runtime_error("cannot write the benchmark log '" + result.log + "'");
-
-            // The database: ompl_benchmark_statistics appends to an existing one, so start afresh.
-            const std::string db = base + ".db";
-            std::filesystem::remove(db);
-            if (!commandExists("ompl_benchmark_statistics"))
-                messages << "ompl_benchmark_statistics not found (Debian package ompl-demos): no database written"
-                         << std::endl;
-            else
-            {
-                const std::string command =
-                    "ompl_benchmark_statistics " + shellQuote(result.log) + " -d " + shellQuote(db) + " > /dev/null";
-                if (std::system(command.c_str()) != 0 || !std::filesystem::exists(db))
-                    messages << "ompl_benchmark_statistics failed: " << command << std::endl;
-                else
-                    result.database = db;
-            }
-
-            // The plot: time, success and node panels in one figure.
-            if (options_.plots && !result.database.empty())
-            {
-                const std::string python =
-                    std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : std::string("python3");
-                const std::string script = std::string(OMPL_MANIP_SOURCE_DIR) + "/benchmarks/scripts/plot_benchmark.py";
-                const std::string png = base + ".png";
-                if (!std::filesystem::exists(script))
-                    messages << "plot script " << script << " not found: no plot written" << std::endl;
-                else if (std::system((python + " -c 'import matplotlib' > /dev/null 2>&1").c_str()) != 0)
-                    messages << "python3 with matplotlib not found: no plot written" << std::endl;
-                else
-                {
-                    std::filesystem::remove(png);
-                    const std::string command = python + " " + shellQuote(script) + " " + shellQuote(db) +
-                                                " --nodes --output " + shellQuote(png) + " > /dev/null";
-                    if (std::system(command.c_str()) != 0 || !std::filesystem::exists(png))
-                        messages << "plot_benchmark.py failed: " << command << std::endl;
-                    else
-                        result.plot = png;
-                }
-            }
 
             result.jsonFile = base + ".json";
             std::ofstream json(result.jsonFile);

@@ -6,12 +6,13 @@
  * that ompl_benchmark_statistics sees one experiment named after the scenario, planners in the
  * scenario's order. Files written under the output directory:
  *
- *   <name>.log   Benchmark::saveResultsToFile (OMPL's log format, accepted unchanged)
- *   <name>.db    `ompl_benchmark_statistics <name>.log -d <name>.db` (the database is deleted
- *                first: the tool appends to an existing one); not written if the tool is missing
- *   <name>.png   benchmarks/scripts/plot_benchmark.py on the database: solve time per planner
- *                (box plot), success rate (bars), node counts (box plot of `graph_states`)
+ *   <name>.log   Benchmark::saveResultsToFile (OMPL's log format, accepted unchanged by
+ *                ompl_benchmark_statistics and Planner Arena)
  *   <name>.json  the per-planner results (BenchmarkResult::json)
+ *
+ * The library starts no process: the SQLite database (`ompl_benchmark_statistics <name>.log -d
+ * <name>.db`) and the plot (plot_benchmark.py) are made by the program from the log (`ompl-manip
+ * benchmark` writes <name>.db and <name>.png next to the log).
  *
  * Every run of an MRRT planner also records MRRT's roadmap size and per-transition counter
  * totals as run properties (addMrrtRunProperties), which become columns of the `runs` table.
@@ -102,7 +103,6 @@ namespace ompl_manip
             std::optional<unsigned long> seed;
             std::string outputDirectory;  ///< created if missing; default: the scenario's `output`
             std::ostream *progress{&std::cerr};  ///< one line per run; null: silent
-            bool plots{true};  ///< call plot_benchmark.py (needs python3 with matplotlib)
         };
 
         /** \brief What the recorded runs of one planner say. */
@@ -132,7 +132,7 @@ namespace ompl_manip
             unsigned int runs{0};
             double timeLimit{0.0};
             unsigned long seed{0};  ///< ompl::RNG::getSeed() during the benchmark
-            std::string log, database, plot, jsonFile;  ///< paths written (empty: not written)
+            std::string log, jsonFile;  ///< paths written
 
             /** \brief One line: {"scenario": …, "results": [{"planner", "success", "median_s",
                 "mean_nodes", "mean_s", "runs", "solved", "type", "graph"}, …], "runs", "time_limit_s",
@@ -140,7 +140,7 @@ namespace ompl_manip
             std::string json() const;
         };
 
-        /** \brief Runs a scenario's benchmark and writes its log, database, plot and JSON.
+        /** \brief Runs a scenario's benchmark and writes its log and JSON.
 
             Request: the time limit, 4096 MB, the run count, progress polled every 0.05 s, OMPL's
             progress bar off (the runner prints its own line per run), console output not saved, no
@@ -152,10 +152,8 @@ namespace ompl_manip
         public:
             BenchmarkRunner(ScenarioWorld &world, BenchmarkOptions options = BenchmarkOptions());
 
-            /** \brief Run the benchmark. Throws std::runtime_error if the log cannot be written, and
-                whatever building the problems and planners throws (ScenarioError, …). A missing
-                ompl_benchmark_statistics or python3/matplotlib is reported on the progress stream
-                (std::cerr if none) and leaves the database or the plot unwritten. */
+            /** \brief Run the benchmark. Throws std::runtime_error if the log or the JSON cannot be
+                written, and whatever building the problems and planners throws (ScenarioError, …). */
             BenchmarkResult run();
 
             const BenchmarkOptions &options() const

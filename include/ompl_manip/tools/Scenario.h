@@ -46,11 +46,18 @@
  * frame g at the configuration of the other joints (robot joints, and objects that have a pose);
  * the handle must belong to the object. Objects not listed keep the neutral root coordinates.
  *
- * loadScenario() checks the syntax (types, required keys, unknown or duplicate keys, values in
- * range, files that must exist, planner types and parameters) and throws ScenarioError whose
- * message reads `<file>: <key path>: <what is wrong> "<value>"` followed by the YAML line, e.g.
- * `/x/s.yaml: planners[1].graph: unknown graph "foo": expected none, states or waypoint (line 14)`.
- * ScenarioWorld then loads the world and checks it against the documentation: unknown file,
+ * Three steps, three units (tools/):
+ *   - loadScenario() (the reader) checks the syntax (types, required keys, unknown or duplicate
+ *     keys, values in range, files that must exist, planner types known to the planner registry)
+ *     and throws ScenarioError whose message reads `<file>: <key path>: <what is wrong> "<value>"`
+ *     followed by the YAML line, e.g.
+ *     `/x/s.yaml: planners[1].graph: unknown graph "foo": expected none, states or waypoint (line 14)`.
+ *     It builds nothing random, so a program reads the file once, then seeds ompl::RNG from it.
+ *   - checkScenarioPlanners() (tools/ScenarioPlanners.h) tries each planner's parameters on a
+ *     planner of its type (building a planner draws from ompl::RNG's seed generator: call it after
+ *     seeding; ScenarioWorld calls it first).
+ *   - ScenarioWorld (tools/ScenarioWorld.h) then loads the world and checks it against the
+ *     documentation: unknown file,
  * gripper, handle, joint or model; a start in no graph state; a goal object off every contact
  * surface; start or goal in collision; a collision step the space cannot use; MRRT
  * transition_weights naming no transition of the planner's graph.
@@ -82,9 +89,7 @@
 #define OMPL_MANIP_TOOLS_SCENARIO_
 
 #include "ompl_manip/affordance/GraphFactory.h"
-#include "ompl_manip/tools/ManipulationProblem.h"
-
-#include <ompl/base/Planner.h>
+#include "ompl_manip/model/LieGroup.h"
 
 #include <map>
 #include <memory>
@@ -182,87 +187,14 @@ namespace ompl_manip
             std::map<std::string, int> lines;
         };
 
-        /** \brief Parse and check a scenario file (syntax and values; no model is loaded). The planner
-            parameters are tried on a planner of each type built on a stand-in space (so building it
-            draws seeds from ompl::RNG's seed generator: seed OMPL before loading, if at all). */
+        /** \brief Parse and check a scenario file (syntax and values; no model is loaded, no planner or
+            anything else random is built: the planner parameters are checked by checkScenarioPlanners,
+            which ScenarioWorld calls). */
         Scenario loadScenario(const std::string &file);
-        /** \brief The `seed` of a scenario file (Scenario's default if it has none), read with the
-            checks loadScenario() makes of it (one YAML document, a map, the seed's syntax and range),
-            so that a program can seed ompl::RNG before loadScenario() builds anything random; throws
-            ScenarioError like loadScenario(). */
-        unsigned int loadScenarioSeed(const std::string &file);
         /** \brief Same from a string; relative paths are resolved against `directory`; `sourceName` stands
             for the file in messages and in Scenario::file. */
         Scenario loadScenarioString(const std::string &yaml, const std::string &sourceName, const std::string &directory);
 
-        /** \brief A scenario's world, loaded and checked: one device and collision scene shared by the
-            problems of every guidance. */
-        class ScenarioWorld
-        {
-        public:
-            /** \brief Loads URDFs and documentation, builds the collision scene (with the scenario's and
-                the documentation's disabled pairs), the factory, the start and goal configurations, and
-                the graph of the first planner's guidance; throws ScenarioError (naming the file, key and
-                value) on any inconsistency, including a start or goal that satisfies no state of that
-                graph (with the objects off every contact surface) or is in collision (with the pair). */
-            explicit ScenarioWorld(Scenario scenario);
-
-            const Scenario &scenario() const
-            {
-                return scenario_;
-            }
-            const model::DeviceConstPtr &device() const
-            {
-                return device_;
-            }
-            const collision::CollisionScenePtr &collision() const
-            {
-                return collision_;
-            }
-            const affordance::GraphFactory &factory() const
-            {
-                return *factory_;
-            }
-            const Eigen::VectorXd &start() const
-            {
-                return start_;
-            }
-            const std::vector<Eigen::VectorXd> &goals() const
-            {
-                return goals_;
-            }
-            /** \brief The graph of one guidance, built on first use and cached; throws ScenarioError if the
-                factory rejects the world. */
-            const graph::ConstraintGraphPtr &graph(affordance::Guidance guidance);
-            /** \brief The problem with the graph of one guidance (graphs are built once per guidance). */
-            ManipulationProblem problem(affordance::Guidance guidance);
-
-        private:
-            Eigen::VectorXd configurationOf(const ConfigurationSpec &spec) const;
-            void setRootPose(Eigen::VectorXd &q, const ModelSpec &model, const model::Transform &pose,
-                             const std::string &key) const;
-            void checkConfiguration(const Eigen::VectorXd &q, const ConfigurationSpec &spec, bool isGoal);
-
-            Scenario scenario_;
-            model::DeviceConstPtr device_;
-            collision::CollisionScenePtr collision_;
-            std::shared_ptr<affordance::GraphFactory> factory_;
-            Eigen::VectorXd start_;
-            std::vector<Eigen::VectorXd> goals_;
-            std::map<affordance::Guidance, graph::ConstraintGraphPtr> graphs_;
-        };
-
-        /** \brief Planner types a scenario may name: MRRT, RRTConnect, RRT, BiTRRT, KPIECE1, PRM,
-            LazyPRM, EST (OMPL's geometric planners on the GraphStateSpace) and ContinuousRRT (a
-            GraphStateSpace is a FoliatedStateSpace without constraints of its own: there it is a
-            bidirectional RRT whose motions the graph's transitions must admit, like the others). */
-        std::vector<std::string> plannerTypes();
-        /** \brief A planner of a type on `si`, its name and parameters set; throws ScenarioError on an
-            unknown type or parameter, or a value the parameter rejects (naming the file, the planner,
-            the parameter and the value). Values are checked against the parameter's type first
-            (numbers must parse whole; booleans are true/false/yes/no/on/off/1/0). */
-        ompl::base::PlannerPtr makePlanner(const PlannerSpec &spec, const ompl::base::SpaceInformationPtr &si,
-                                           const std::string &scenarioFile = "");
     }  // namespace tools
 }  // namespace ompl_manip
 

@@ -9,19 +9,22 @@
  * Exit status: 0 success (plan: solved), 1 plan: no exact solution, 2 bad input or error (one
  * line "ompl-manip: <message>" on stderr).
  */
+#include "ExternalTools.h"
+
 #include <ompl_manip/affordance/Documentation.h>
 #include <ompl_manip/affordance/GraphFactory.h>
 #include <ompl_manip/graph/ConstraintGraph.h>
 #include <ompl_manip/graph/GraphStateSpace.h>
 #include <ompl_manip/planners/MRRT.h>
 #include <ompl_manip/tools/BenchmarkRunner.h>
-#include <ompl_manip/tools/Scenario.h>
+#include <ompl_manip/tools/ScenarioPlanners.h>
+#include <ompl_manip/tools/ScenarioWorld.h>
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <yaml-cpp/yaml.h>
+#include <boost/program_options.hpp>
 
 #include <cerrno>
 #include <cmath>
@@ -41,6 +44,7 @@
 
 using namespace ompl_manip;
 namespace fs = std::filesystem;
+namespace po = boost::program_options;
 
 namespace
 {
@@ -71,10 +75,14 @@ namespace
         const char *summary;
         std::vector<OptionHelp> options;
         const char *details;
+        bool takesScenario{true};
     };
 
     const OptionHelp verboseOption{"--verbose", "", "show OMPL's informational messages"};
     const OptionHelp helpOption{"--help", "", "this help (also -h)"};
+    const OptionHelp pluginOption{"--plugin-path", "DIR",
+                                  "also load the planner plugins of DIR (repeatable; searched after\n"
+                                  "                       $OMPL_MANIP_PLUGIN_PATH and the default directory)"};
 
     const std::vector<VerbHelp> &verbs()
     {
@@ -85,6 +93,7 @@ namespace
               {"--time", "T", "time limit in seconds (default: the scenario's time_limit)"},
               {"--seed", "S", "ompl::RNG seed, 1 to 4294967295 in decimal digits (default: the scenario's seed)"},
               {"--output", "DIR", "output directory, created if missing (default: the scenario's output)"},
+              pluginOption,
               verboseOption,
               helpOption},
              "Prints the planner status and the solve time; for MRRT also the manipulation path, one\n"
@@ -99,6 +108,7 @@ namespace
               {"--seed", "S", "ompl::RNG seed, 1 to 4294967295 in decimal digits (default: the scenario's seed)"},
               {"--output", "DIR", "output directory, created if missing (default: the scenario's output)"},
               {"--no-plots", "", "do not draw DIR/<name>.png"},
+              pluginOption,
               verboseOption,
               helpOption},
              "Planners are grouped by graph guidance (one SimpleSetup and Benchmark each) and merged\n"
@@ -115,14 +125,32 @@ namespace
              "write the constraint graphs of the scenario as Graphviz files",
              {{"--guidance", "G", "none, states, waypoint or all (default: the guidances of the scenario's planners)"},
               {"--output", "DIR", "output directory, created if missing (default: the scenario's output)"},
+              pluginOption,
               verboseOption,
               helpOption},
              "Writes DIR/<name>_<guidance>.dot (ConstraintGraph::writeDot: states as nodes, way-point\n"
              "states dashed; transitions as edges) and DIR/<name>_<guidance>.png through Graphviz\n"
              "'dot -Tpng' (skipped, with a message, if dot is missing); prints the state and\n"
              "transition counts of each graph."},
+            {"planners", "planners [--plugin-path DIR]",
+             "list the planner types a scenario may name, with their parameters",
+             {pluginOption, verboseOption, helpOption},
+             "OMPL's geometric planners (registered by the library) and the planners of the plugins\n"
+             "found on the plugin search path (the default directory next to the library, then\n"
+             "$OMPL_MANIP_PLUGIN_PATH, then --plugin-path), each with where it comes from and its\n"
+             "parameters: name, default value and suggested range. A scenario's planners[i].type\n"
+             "is one of these names; planners[i].parameters sets the parameters by name.",
+             false},
         };
         return v;
+    }
+
+    std::string verbList()
+    {
+        std::string out;
+        for (const VerbHelp &v : verbs())
+            out += (out.empty() ? "" : ", ") + std::string(v.name);
+        return out;
     }
 
     const VerbHelp *findVerb(const std::string &name)
@@ -138,7 +166,7 @@ namespace
         for (const OptionHelp &o : options)
         {
             std::string left = std::string(o.name) + (*o.argument ? std::string(" ") + o.argument : std::string());
-            out << "    " << std::left << std::setw(16) << left << " " << o.help << "\n";
+            out << "    " << std::left << std::setw(18) << left << " " << o.help << "\n";
         }
     }
 
@@ -206,6 +234,7 @@ namespace
         std::optional<std::string> output;
         std::optional<unsigned int> runs;
         std::optional<std::string> guidance;
+        std::vector<std::string> pluginPath;
         bool plots{true};
         bool verbose{false};
         bool help{false};
@@ -240,6 +269,29 @@ namespace
         return v;
     }
 
+    /** The verb's options as Boost.Program_options reads them (from the help table, so that the
+        help and the parser list the same options): every option long-only, taking a string value
+        (checked below with the project's own rules and messages) or none; `--plugin-path` may
+        repeat; positional words are SCENARIO. No abbreviations (`--plan` is not `--planner`). */
+    po::options_description optionsOf(const VerbHelp &verb)
+    {
+        po::options_description desc;
+        for (const OptionHelp &o : verb.options)
+        {
+            const std::string name = std::string(o.name).substr(2);
+            if (name == "help")
+                desc.add_options()("help,h", o.help);
+            else if (name == "plugin-path")
+                desc.add_options()(name.c_str(), po::value<std::vector<std::string>>()->composing(), o.help);
+            else if (*o.argument)
+                desc.add_options()(name.c_str(), po::value<std::string>(), o.help);
+            else
+                desc.add_options()(name.c_str(), o.help);
+        }
+        desc.add_options()("scenario", po::value<std::vector<std::string>>());
+        return desc;
+    }
+
     Arguments parseArguments(int argc, char **argv)
     {
         Arguments a;
@@ -253,97 +305,93 @@ namespace
             {
                 a.verb = argv[2];
                 if (!findVerb(a.verb))
-                    throw UsageError("unknown verb '" + a.verb + "' (verbs: plan, benchmark, graph)", "");
+                    throw UsageError("unknown verb '" + a.verb + "' (verbs: " + verbList() + ")", "");
             }
             return a;
         }
         if (!first.empty() && first[0] == '-')
-            throw UsageError("unknown option '" + first + "' (a verb comes first: plan, benchmark or graph)", "");
+            throw UsageError("unknown option '" + first + "' (a verb comes first: " + verbList() + ")", "");
         a.verb = first;
         const VerbHelp *verb = findVerb(a.verb);
         if (!verb)
-            throw UsageError("unknown verb '" + a.verb + "' (verbs: plan, benchmark, graph)", "");
+            throw UsageError("unknown verb '" + a.verb + "' (verbs: " + verbList() + ")", "");
 
-        std::vector<std::string> positional;
-        for (int i = 2; i < argc; ++i)
+        const std::vector<std::string> words(argv + 2, argv + argc);
+        po::positional_options_description positional;
+        positional.add("scenario", -1);
+        po::variables_map vm;
+        try
         {
-            std::string arg = argv[i];
-            if (arg == "--help" || arg == "-h")
-            {
-                a.help = true;
-                return a;
-            }
-            if (arg.size() < 2 || arg.compare(0, 2, "--") != 0 || arg == "--")
-            {
-                if (!arg.empty() && arg[0] == '-' && arg != "-")
-                    throw UsageError("unknown option '" + arg + "' for '" + a.verb + "'", a.verb);
-                positional.push_back(arg);
-                continue;
-            }
-            std::string name = arg, value;
-            bool inlineValue = false;
-            const std::size_t eq = arg.find('=');
-            if (eq != std::string::npos)
-            {
-                name = arg.substr(0, eq);
-                value = arg.substr(eq + 1);
-                inlineValue = true;
-            }
-            const OptionHelp *option = nullptr;
-            for (const OptionHelp &o : verb->options)
-                if (name == o.name)
-                    option = &o;
-            if (!option)
-                throw UsageError("unknown option '" + name + "' for '" + a.verb + "'", a.verb);
-            const bool takesValue = *option->argument != '\0';
-            if (!takesValue)
-            {
-                if (inlineValue)
-                    throw UsageError("option '" + name + "' takes no value", a.verb);
-            }
-            else if (!inlineValue)
-            {
-                if (i + 1 >= argc)
-                    throw UsageError("option '" + name + "' expects a value (" + option->argument + ")", a.verb);
-                value = argv[++i];
-            }
-            if (name == "--planner")
-                a.planner = value;
-            else if (name == "--time")
-                a.time = parsePositiveDouble(name, value, a.verb);
-            else if (name == "--seed")
-            {
-                const std::optional<unsigned int> seed = tools::parseSeed(value);
-                if (!seed)
-                    throw UsageError("--seed expects an integer between 1 and " +
-                                         std::to_string(tools::ScenarioLimits::maxSeed) +
-                                         " (decimal digits, no sign, no leading zero), not '" + value + "'",
-                                     a.verb);
-                a.seed = *seed;
-            }
-            else if (name == "--output")
-            {
-                if (value.empty())
-                    throw UsageError("option '--output' expects a directory", a.verb);
-                a.output = value;
-            }
-            else if (name == "--runs")
-                a.runs = static_cast<unsigned int>(
-                    parsePositiveInteger(name, value, a.verb, tools::ScenarioLimits::maxRuns));
-            else if (name == "--guidance")
-                a.guidance = value;
-            else if (name == "--no-plots")
-                a.plots = false;
-            else if (name == "--verbose")
-                a.verbose = true;
+            namespace style = po::command_line_style;
+            po::store(po::command_line_parser(words)
+                          .options(optionsOf(*verb))
+                          .positional(positional)
+                          .style(style::allow_long | style::long_allow_adjacent | style::long_allow_next |
+                                 style::allow_short | style::allow_dash_for_short | style::short_allow_next)
+                          .run(),
+                      vm);
         }
-        if (positional.empty())
+        catch (const po::error &e)
+        {
+            throw UsageError(std::string(e.what()) + " (for '" + a.verb + "')", a.verb);
+        }
+        if (vm.count("help"))
+        {
+            a.help = true;
+            return a;
+        }
+        auto text = [&vm](const char *name) -> std::optional<std::string> {
+            if (!vm.count(name))
+                return std::nullopt;
+            return vm[name].as<std::string>();
+        };
+        a.planner = text("planner");
+        if (auto v = text("time"))
+            a.time = parsePositiveDouble("--time", *v, a.verb);
+        if (auto v = text("seed"))
+        {
+            const std::optional<unsigned int> seed = tools::parseSeed(*v);
+            if (!seed)
+                throw UsageError("--seed expects an integer between 1 and " +
+                                     std::to_string(tools::ScenarioLimits::maxSeed) +
+                                     " (decimal digits, no sign, no leading zero), not '" + *v + "'",
+                                 a.verb);
+            a.seed = *seed;
+        }
+        if (auto v = text("output"))
+        {
+            if (v->empty())
+                throw UsageError("option '--output' expects a directory", a.verb);
+            a.output = *v;
+        }
+        if (auto v = text("runs"))
+            a.runs = static_cast<unsigned int>(parsePositiveInteger("--runs", *v, a.verb, tools::ScenarioLimits::maxRuns));
+        a.guidance = text("guidance");
+        a.plots = !vm.count("no-plots");
+        a.verbose = vm.count("verbose") > 0;
+        if (vm.count("plugin-path"))
+            for (const std::string &dir : vm["plugin-path"].as<std::vector<std::string>>())
+            {
+                if (dir.empty())
+                    throw UsageError("option '--plugin-path' expects a directory", a.verb);
+                a.pluginPath.push_back(dir);
+            }
+
+        const std::vector<std::string> scenarios =
+            vm.count("scenario") ? vm["scenario"].as<std::vector<std::string>>() : std::vector<std::string>();
+        if (!verb->takesScenario)
+        {
+            if (!scenarios.empty())
+                throw UsageError("'" + a.verb + "' takes no SCENARIO file, got '" + scenarios.front() + "'", a.verb);
+            return a;
+        }
+        if (scenarios.empty())
             throw UsageError("'" + a.verb + "' needs a SCENARIO file", a.verb);
-        if (positional.size() > 1)
-            throw UsageError("'" + a.verb + "' takes one SCENARIO file, got '" + positional[0] + "' and '" +
-                                 positional[1] + "'",
+        if (scenarios.size() > 1)
+            throw UsageError("'" + a.verb + "' takes one SCENARIO file, got '" + scenarios[0] + "' and '" +
+                                 scenarios[1] + "'",
                              a.verb);
-        a.scenario = positional[0];
+        a.scenario = scenarios[0];
         return a;
     }
 
@@ -482,9 +530,18 @@ namespace
         options.timeLimit = a.time;
         options.outputDirectory = outputDirectory(a, world.scenario());
         options.progress = &std::cerr;
-        options.plots = a.plots;
         tools::BenchmarkRunner runner(world, options);
         const tools::BenchmarkResult result = runner.run();
+
+        // The database and the plot, from the log (the library starts no process).
+        const std::string base = (fs::path(options.outputDirectory) / world.scenario().name).string();
+        std::string database, plot;
+        if (cli::writeStatisticsDatabase({result.log}, base + ".db", std::cerr))
+        {
+            database = base + ".db";
+            if (a.plots && cli::runPlotScript(database, {"--nodes", "--output", base + ".png"}, {base + ".png"}, std::cerr))
+                plot = base + ".png";
+        }
 
         std::size_t width = 8;
         for (const auto &p : result.planners)
@@ -502,8 +559,8 @@ namespace
                      " solve time over all runs, an unsolved run counting with the time it was given; mean nodes:\n"
                      " graph_states, the vertices of the planner's getPlannerData)\n";
         std::cout << "log: " << result.log << "\n";
-        std::cout << "database: " << (result.database.empty() ? std::string("(not written)") : result.database) << "\n";
-        std::cout << "plot: " << (result.plot.empty() ? std::string("(not written)") : result.plot) << "\n";
+        std::cout << "database: " << (database.empty() ? std::string("(not written)") : database) << "\n";
+        std::cout << "plot: " << (plot.empty() ? std::string("(not written)") : plot) << "\n";
         std::cout << "json: " << result.jsonFile << "\n";
         std::cout << result.json() << std::endl;
         return 0;
@@ -539,7 +596,7 @@ namespace
                 guidances.push_back(affordance::Guidance::Waypoints);
         }
         const std::string dir = outputDirectory(a, scenario);
-        const bool haveDot = std::system("command -v dot > /dev/null 2>&1") == 0;
+        const std::optional<std::string> dot = cli::findProgram("dot");
         for (affordance::Guidance g : guidances)
         {
             const tools::ManipulationProblem problem = world.problem(g);
@@ -567,14 +624,13 @@ namespace
                       << waypoint << " way-point, " << internal << " internal, " << crossed
                       << " crossed-foliation transitions)\n";
             std::cout << "  " << dotFile << "\n";
-            if (!haveDot)
+            if (!dot)
                 std::cout << "  (Graphviz 'dot' not found: no PNG drawn)\n";
             else
             {
                 fs::remove(pngFile);
-                const std::string command = "dot -Tpng '" + dotFile + "' -o '" + pngFile + "'";
-                if (dotFile.find('\'') != std::string::npos || std::system(command.c_str()) != 0 ||
-                    !fs::exists(pngFile))
+                std::string error;
+                if (cli::runProgram({*dot, "-Tpng", dotFile, "-o", pngFile}, &error) != 0 || !fs::exists(pngFile))
                     std::cout << "  (dot -Tpng failed: no PNG drawn)\n";
                 else
                     std::cout << "  " << pngFile << "\n";
@@ -626,26 +682,34 @@ namespace
         std::vector<std::string> messages_;
     };
 
+    int runPlanners(const Arguments &a)
+    {
+        for (const std::string &type : tools::plannerTypes())
+            std::cout << type << "\n";
+        return 0;
+    }
+
     int run(const Arguments &a)
     {
         ompl::msg::setLogLevel(a.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+        if (a.verb == "planners")
+            return runPlanners(a);
         std::error_code ec;
         if (!fs::is_regular_file(a.scenario, ec))
             throw tools::ScenarioError("scenario file '" + a.scenario + "' not found");
         OmplLogCapture capture;
-        // The seed goes in before anything random exists: loadScenario() already instantiates the
-        // planners (to check their parameters), and each OMPL planner or sampler draws its own seed
-        // from ompl::RNG when it is made (ompl::RNG::setSeed only takes effect before the first one).
-        // So the scenario's seed is read, with loadScenario()'s checks, ahead of loadScenario().
-        const unsigned int seed = a.seed ? *a.seed : tools::loadScenarioSeed(a.scenario);
-        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
-        if (ompl::RNG::getSeed() != seed)
-            throw tools::ScenarioError((a.seed ? std::string("--seed") : fs::absolute(a.scenario).lexically_normal().string() + ": seed") +
-                                       ": the seed \"" + std::to_string(seed) +
-                                       "\" could not be applied: OMPL's random number generation had already started (its seed is " +
-                                       std::to_string(ompl::RNG::getSeed()) + ")");
+        // The file is read once (loadScenario builds nothing random), then ompl::RNG is seeded before
+        // anything random exists: each OMPL planner or sampler draws its own seed from ompl::RNG when
+        // it is made, and ompl::RNG::setSeed only takes effect before the first one.
         tools::Scenario scenario = tools::loadScenario(a.scenario);
         const std::string file = scenario.file;
+        const unsigned int seed = a.seed ? *a.seed : scenario.seed;
+        ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+        if (ompl::RNG::getSeed() != seed)
+            throw tools::ScenarioError((a.seed ? std::string("--seed") : file + ": seed") + ": the seed \"" +
+                                       std::to_string(seed) +
+                                       "\" could not be applied: OMPL's random number generation had already started (its seed is " +
+                                       std::to_string(ompl::RNG::getSeed()) + ")");
         tools::ScenarioWorld world(std::move(scenario));
         capture.release();
         if (!capture.messages().empty())

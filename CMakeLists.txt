@@ -65,6 +65,7 @@ set(OMPL_MANIP_SOURCES
   src/spaces/CollisionValidityChecker.cpp
   src/planners/ContinuousRRT.cpp
   src/planners/ManipulationPath.cpp
+  src/planners/ManipulationPathGeometric.cpp
   src/planners/MRRT.cpp
   src/graph/ConstraintGraph.cpp
   src/graph/GraphStateSpace.cpp

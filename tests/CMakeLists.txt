@@ -84,6 +84,10 @@ ompl_manip_add_test(test_constraint_graph test_constraint_graph.cpp)
 # the hand-built manipulation problems (a) planar disc, (b) UR5 bottle, (c) trivial graph
 ompl_manip_add_test(test_manipulation_problems test_manipulation_problems.cpp)
 target_link_libraries(test_manipulation_problems PRIVATE ompl_manip_demo_scenes)
+# MRRT's results through OMPL's interfaces only: Benchmark columns and progress (run through
+# ompl_benchmark_statistics when installed), ManipulationPathGeometric, setNearestNeighbors
+ompl_manip_add_test(test_mrrt_ompl_results test_mrrt_ompl_results.cpp)
+target_link_libraries(test_mrrt_ompl_results PRIVATE ompl_manip_demo_scenes)
 ompl_manip_add_test(test_documentation test_documentation.cpp)
 # bad input: what is read from URDF and documentation files (model/UrdfLoader.h, Documentation.h)
 ompl_manip_add_test(test_urdf_validation test_urdf_validation.cpp)

@@ -5,10 +5,12 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <iomanip>
+#include <set>
 #include <sstream>
 
 namespace ompl_manip
@@ -39,6 +41,15 @@ namespace ompl_manip
                                                "progressive,global,hermite,pointwise");
             Planner::declareParam<std::string>("transition_weights", this, &MRRT::setTransitionWeights,
                                                &MRRT::getTransitionWeights);
+            // Called from Benchmark's collector thread while solve() runs: atomics only.
+            const auto counter = [](const std::atomic<std::uint64_t> &c) {
+                return [&c]() { return std::to_string(c.load(std::memory_order_relaxed)); };
+            };
+            addPlannerProgressProperty("iterations INTEGER", counter(progressIterations_));
+            addPlannerProgressProperty("nodes INTEGER", counter(progressNodes_));
+            addPlannerProgressProperty("components INTEGER", counter(progressComponents_));
+            addPlannerProgressProperty("extension attempts INTEGER", counter(progressAttempts_));
+            addPlannerProgressProperty("connections INTEGER", counter(progressConnections_));
         }
 
         MRRT::~MRRT()
@@ -138,6 +149,8 @@ namespace ompl_manip
             nodes_.clear();
             edges_.clear();
             components_.clear();
+            progressNodes_ = 0;
+            progressComponents_ = 0;
             if (scratch_)
             {
                 si_->freeState(scratch_);
@@ -153,6 +166,9 @@ namespace ompl_manip
             solution_.reset();
             for (auto &s : statistics_)
                 s = TransitionStatistics();
+            progressIterations_ = 0;
+            progressAttempts_ = 0;
+            progressConnections_ = 0;
         }
 
         std::size_t MRRT::componentCount() const
@@ -163,9 +179,13 @@ namespace ompl_manip
         MRRT::Component *MRRT::newComponent()
         {
             auto c = std::make_unique<Component>();
-            c->nn.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Node *>(this));
+            if (nnFactory_)
+                c->nn = nnFactory_();
+            else
+                c->nn.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Node *>(this));
             c->nn->setDistanceFunction([this](const Node *a, const Node *b) { return si_->distance(a->state, b->state); });
             components_.push_back(std::move(c));
+            progressComponents_ = components_.size();
             return components_.back().get();
         }
 
@@ -182,6 +202,7 @@ namespace ompl_manip
             n->component = component;
             n->hidden = hidden;
             nodes_.push_back(n);
+            progressNodes_ = nodes_.size();
             component->nodes.push_back(n);
             if (!hidden)
                 component->nn->add(n);
@@ -247,6 +268,7 @@ namespace ompl_manip
             components_.erase(std::remove_if(components_.begin(), components_.end(),
                                              [b](const std::unique_ptr<Component> &c) { return c.get() == b; }),
                               components_.end());
+            progressComponents_ = components_.size();
         }
 
         int MRRT::chooseTransition(int graphState)
@@ -364,6 +386,7 @@ namespace ompl_manip
             const auto &T = g.transition(transition);
             auto &stats = statistics_[static_cast<std::size_t>(transition)];
             ++stats.attempts;
+            ++progressAttempts_;
             const std::vector<int> steps = T.isWaypoint() ? T.chain : std::vector<int>{transition};
             Node *current = near;
             Node *partner = nullptr;  // crossed-foliation: the node whose leaf the extension targets
@@ -515,6 +538,7 @@ namespace ompl_manip
                     continue;
                 path.points.back() = qb;
                 ++statistics_[static_cast<std::size_t>(t)].connections;
+                ++progressConnections_;
                 addEdge(a, b, t, std::move(path.points));
                 merge(a->component, b->component);
                 return true;
@@ -730,6 +754,7 @@ namespace ompl_manip
             bool solved = solutionFound();
             while (!solved && !ptc)
             {
+                ++progressIterations_;
                 sampler_->sampleUniform(query.state);
                 qrand = space_->configuration(query.state);
                 added.clear();
@@ -796,9 +821,10 @@ namespace ompl_manip
             buildSolution();
             if (!solution_ || solution_->empty())
                 return ompl::base::PlannerStatus::TIMEOUT;
-            // The IPs: PathGeometric::interpolate() (through GraphStateSpace::interpolate) or
-            // manipulationPath()->toPathGeometric(si, step) densify it along the certified segments.
-            auto path = std::make_shared<ompl::geometric::PathGeometric>(solution_->toPathGeometric(si_, 0.0));
+            // The IPs, carrying the segments: PathGeometric::interpolate() (through
+            // GraphStateSpace::interpolate) or manipulationPath()->toPathGeometric(si, step) densify it
+            // along the certified segments.
+            auto path = std::make_shared<ManipulationPathGeometric>(si_, *solution_, 0.0);
             pdef_->addSolutionPath(path, false, 0.0, getName());
             return ompl::base::PlannerStatus::EXACT_SOLUTION;
         }
@@ -823,6 +849,73 @@ namespace ompl_manip
                 data.addEdge(ompl::base::PlannerDataVertex(e->from->state, e->from->graphState),
                              ompl::base::PlannerDataVertex(e->to->state, e->to->graphState),
                              TransitionEdge(e->transition, g.transition(e->transition).name));
+
+            // The counters as properties (names in the header's file comment); Benchmark copies them
+            // into the run's properties.
+            auto &p = data.properties;
+            const auto integer = [&p](const std::string &name, std::uint64_t value) {
+                p[name + " INTEGER"] = std::to_string(value);
+            };
+            TransitionStatistics total;
+            const std::vector<std::string> stems = transitionPropertyStems(g);
+            for (std::size_t t = 0; t < statistics_.size() && t < stems.size(); ++t)
+            {
+                const TransitionStatistics &s = statistics_[t];
+                total.attempts += s.attempts;
+                total.projectionFailures += s.projectionFailures;
+                total.pathProjectionFailures += s.pathProjectionFailures;
+                total.collisions += s.collisions;
+                total.successes += s.successes;
+                total.connections += s.connections;
+                const std::string &stem = stems[t];
+                integer("mrrt_attempts_" + stem, s.attempts);
+                integer("mrrt_successes_" + stem, s.successes);
+                integer("mrrt_projection_failures_" + stem, s.projectionFailures);
+                integer("mrrt_path_projection_failures_" + stem, s.pathProjectionFailures);
+                integer("mrrt_collisions_" + stem, s.collisions);
+                integer("mrrt_connections_" + stem, s.connections);
+                std::ostringstream time;
+                time << std::setprecision(9) << s.extensionTime;
+                p["mrrt_extension_time_" + stem + " REAL"] = time.str();
+            }
+            integer("mrrt_nodes", nodes_.size());
+            integer("mrrt_components", components_.size());
+            integer("mrrt_iterations", progressIterations_.load());
+            integer("mrrt_attempts", total.attempts);
+            integer("mrrt_projection_failures", total.projectionFailures);
+            integer("mrrt_path_projection_failures", total.pathProjectionFailures);
+            integer("mrrt_collisions", total.collisions);
+            integer("mrrt_extension_successes", total.successes);
+            integer("mrrt_connections", total.connections);
+        }
+
+        std::vector<std::string> MRRT::transitionPropertyStems(const graph::ConstraintGraph &graph)
+        {
+            std::vector<std::string> stems;
+            std::set<std::string> used;  // lower case: SQLite compares column names ignoring case
+            const auto lower = [](std::string s) {
+                for (char &c : s)
+                    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+                return s;
+            };
+            for (std::size_t t = 0; t < graph.transitionCount(); ++t)
+            {
+                std::string stem = graph.transition(static_cast<int>(t)).name;
+                for (char &c : stem)
+                {
+                    const auto u = static_cast<unsigned char>(c);
+                    const bool safe = (u >= 'a' && u <= 'z') || (u >= 'A' && u <= 'Z') || (u >= '0' && u <= '9') || u == '_';
+                    if (!safe)
+                        c = '_';
+                }
+                if (stem.empty())
+                    stem = "transition";
+                while (used.count(lower(stem)))
+                    stem += "_" + std::to_string(t);
+                used.insert(lower(stem));
+                stems.push_back(std::move(stem));
+            }
+            return stems;
         }
 
         void MRRT::printTransitionStatistics(std::ostream &out) const

@@ -76,8 +76,19 @@ namespace ompl_manip
                                                                          double step) const
         {
             ompl::geometric::PathGeometric path(si);
+            appendStates(step > 0.0 ? densify(step) : interpolationPoints(), path);
+            return path;
+        }
+
+        void ManipulationPath::appendStates(const std::vector<LabelledConfiguration> &configurations,
+                                            ompl::geometric::PathGeometric &path) const
+        {
+            const auto &si = path.getSpaceInformation();
+            if (!si || si->getStateSpace() != space_)
+                throw std::invalid_argument("ManipulationPath::appendStates: the path's space information is not "
+                                            "on the manipulation path's GraphStateSpace '" + space_->getName() + "'");
             ompl::base::State *state = si->allocState();
-            for (const auto &c : step > 0.0 ? densify(step) : interpolationPoints())
+            for (const auto &c : configurations)
             {
                 space_->configuration(state) = c.q;
                 const auto &T = space_->graph().transition(c.transition);
@@ -91,7 +102,6 @@ namespace ompl_manip
                 path.append(state);
             }
             si->freeState(state);
-            return path;
         }
 
         void ManipulationPath::printSummary(std::ostream &out) const

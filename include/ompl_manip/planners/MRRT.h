@@ -15,17 +15,48 @@
  * connected pairwise and to the nearest nodes of the other components
  * (Alg. 3.3). The planner succeeds when the start and a goal share a
  * component; the solution is a ManipulationPath (segments labelled by
- * transition) and, as OMPL expects, its densified PathGeometric.
+ * transition), added to the problem definition as a ManipulationPathGeometric:
+ * the PathGeometric of its interpolation points, which carries the segments
+ * (dynamic_pointer_cast the solution path to reach them).
+ *
+ * Results through OMPL's own interfaces (so that a plain ompl::tools::Benchmark
+ * records them):
+ *  - getPlannerData() fills PlannerData::properties, which Benchmark copies into
+ *    every run's properties (columns of the `runs` table after
+ *    ompl_benchmark_statistics), from the counters of the last solve():
+ *      mrrt_nodes, mrrt_components, mrrt_iterations, and the totals over all
+ *      transitions mrrt_attempts, mrrt_projection_failures,
+ *      mrrt_path_projection_failures, mrrt_collisions, mrrt_extension_successes,
+ *      mrrt_connections (all INTEGER); and, for every transition t of the graph,
+ *      mrrt_<counter>_<stem(t)> INTEGER for counter in attempts, successes,
+ *      projection_failures, path_projection_failures, collisions, connections
+ *      (the TransitionStatistics fields) and mrrt_extension_time_<stem(t)> REAL
+ *      (seconds). stem(t) is transitionPropertyStems(graph)[t]: the transition's
+ *      name with every character other than an ASCII letter, digit or '_'
+ *      replaced by '_' ("approach (cf)" -> "approach__cf_"), "transition" if that
+ *      leaves it empty, and, while it equals (ignoring case, as SQLite column
+ *      names do) the stem of an earlier transition, followed by "_<index of t>".
+ *      Stems are thus unique, depend only on the graph, and no counter name is a
+ *      prefix of another's, so no two columns coincide. 7 columns per transition:
+ *      SQLite's default limit of 2000 columns holds ~280 transitions.
+ *  - progress properties (getPlannerProgressProperties(), sampled by Benchmark
+ *    from another thread every Request::timeBetweenUpdates): "iterations INTEGER",
+ *    "nodes INTEGER", "components INTEGER", "extension attempts INTEGER",
+ *    "connections INTEGER". They read atomic counters solve() updates, never the
+ *    roadmap.
  */
 #ifndef OMPL_MANIP_PLANNERS_MRRT_
 #define OMPL_MANIP_PLANNERS_MRRT_
 
 #include "ompl_manip/planners/ManipulationPath.h"
+#include "ompl_manip/planners/ManipulationPathGeometric.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 
+#include <atomic>
+#include <functional>
 #include <map>
 
 namespace ompl_manip
@@ -72,8 +103,28 @@ namespace ompl_manip
             ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
             void clear() override;
             void setup() override;
-            /** \brief Vertices tagged with their graph state, edges are TransitionEdge. */
+            /** \brief Vertices tagged with their graph state, edges are TransitionEdge; properties: the
+                counters of the last solve() (names in the file comment). */
             void getPlannerData(ompl::base::PlannerData &data) const override;
+
+            /** \brief The column-safe stem of every transition's property names (indexed like the graph's
+                transitions; the rule is in the file comment). */
+            static std::vector<std::string> transitionPropertyStems(const graph::ConstraintGraph &graph);
+
+            /** \brief The nearest-neighbour structure of every component (one per connected component,
+                created as components are), e.g. setNearestNeighbors<ompl::NearestNeighborsLinear>();
+                default: ompl::tools::SelfConfig::getDefaultNearestNeighbors. As OMPL's planners do, it
+                clears the roadmap (with a warning if there was one). */
+            template <template <typename T> class NN>
+            void setNearestNeighbors()
+            {
+                if (!nodes_.empty())
+                    OMPL_WARN("%s: calling setNearestNeighbors will clear all states.", getName().c_str());
+                clear();
+                nnFactory_ = []() -> std::shared_ptr<ompl::NearestNeighbors<Node *>> {
+                    return std::make_shared<NN<Node *>>();
+                };
+            }
 
             /** \brief Longest extension along a loop transition (one that stays in its state), as a
                 configuration-space distance; 0 (default): 5 % of the space's maximum extent. A transition
@@ -248,6 +299,12 @@ namespace ompl_manip
             std::vector<std::pair<Node *, Node *>> crossings_;  // new node, node of the targeted crossing leaf
             ManipulationPathPtr solution_;
             ompl::RNG rng_;
+            std::function<std::shared_ptr<ompl::NearestNeighbors<Node *>>()> nnFactory_;  // null: OMPL's default
+            // The progress properties' counters (read from Benchmark's collector thread while solve()
+            // runs): written by solve() and clear() as the roadmap changes; the roadmap's own containers
+            // are never read from another thread. Iterations: sampling iterations since clear().
+            std::atomic<std::uint64_t> progressIterations_{0}, progressNodes_{0}, progressComponents_{0},
+                progressAttempts_{0}, progressConnections_{0};
         };
     }  // namespace planners
 }  // namespace ompl_manip

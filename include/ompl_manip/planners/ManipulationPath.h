@@ -8,6 +8,9 @@
  * segment is `reversed` when it is traversed from its last IP to its first
  * (a bidirectional planner follows the edges of the goal side backward): it is
  * then the reverse of a path the transition admits.
+ *
+ * A planner's solution reaches OMPL as a ManipulationPathGeometric (its own
+ * header): the PathGeometric of these segments that carries them.
  */
 #ifndef OMPL_MANIP_PLANNERS_MANIPULATION_PATH_
 #define OMPL_MANIP_PLANNERS_MANIPULATION_PATH_
@@ -72,6 +75,11 @@ namespace ompl_manip
             {
                 return segments_.empty();
             }
+            /** \brief The space whose graph labels the segments. */
+            const graph::GraphStateSpacePtr &space() const
+            {
+                return space_;
+            }
             /** \brief Total configuration-space length along the IPs. */
             double length() const;
 
@@ -84,6 +92,12 @@ namespace ompl_manip
             /** \brief The densified path (at most `step` apart; step <= 0: the IPs only) as an OMPL path of
                 GraphStateSpace states, graph states labelled. */
             ompl::geometric::PathGeometric toPathGeometric(const ompl::base::SpaceInformationPtr &si, double step) const;
+            /** \brief Append configurations of this path (densify() or interpolationPoints()) to `path` as
+                GraphStateSpace states: each labelled with its transition (so that interpolate() and the
+                motion validator follow that segment's transition and leaf) and with its graph state (the
+                highest-priority one it satisfies, else its transition's state). */
+            void appendStates(const std::vector<LabelledConfiguration> &configurations,
+                              ompl::geometric::PathGeometric &path) const;
 
             /** \brief "transition × IPs (length)" per segment, one per line. */
             void printSummary(std::ostream &out) const;

@@ -23,7 +23,8 @@
  * records them):
  *  - getPlannerData() fills PlannerData::properties, which Benchmark copies into
  *    every run's properties (columns of the `runs` table after
- *    ompl_benchmark_statistics), from the counters of the last solve():
+ *    ompl_benchmark_statistics), from the counters since the last clear()
+ *    (Benchmark clears the planner before every run):
  *      mrrt_nodes, mrrt_components, mrrt_iterations, and the totals over all
  *      transitions mrrt_attempts, mrrt_projection_failures,
  *      mrrt_path_projection_failures, mrrt_collisions, mrrt_extension_successes,
@@ -36,8 +37,9 @@
  *      replaced by '_' ("approach (cf)" -> "approach__cf_"), "transition" if that
  *      leaves it empty, and, while it equals (ignoring case, as SQLite column
  *      names do) the stem of an earlier transition, followed by "_<index of t>".
- *      Stems are thus unique, depend only on the graph, and no counter name is a
- *      prefix of another's, so no two columns coincide. 7 columns per transition:
+ *      Stems are thus unique and depend only on the graph; no "mrrt_<counter>_" is
+ *      a prefix of another, so no two columns coincide (nor with the totals or
+ *      OMPL's own columns, none of which is "mrrt_<counter>_..."). 7 columns per transition:
  *      SQLite's default limit of 2000 columns holds ~280 transitions.
  *  - progress properties (getPlannerProgressProperties(), sampled by Benchmark
  *    from another thread every Request::timeBetweenUpdates): "iterations INTEGER",
@@ -54,6 +56,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/util/Console.h>
 
 #include <atomic>
 #include <functional>

@@ -33,8 +33,8 @@
  * Every run of an MRRT planner gets these run properties (columns of the runs table):
  *   "mrrt_nodes INTEGER"                     roadmap nodes (MRRT::nodeCount())
  *   "mrrt_components INTEGER"                connected components of the roadmap
- *   and, summed over the graph's transitions (MRRT::transitionStatistics()), as
- *   tools::addMrrtRunProperties (ompl_manip/tools/BenchmarkRunner.h) records them:
+ *   and, summed over the graph's transitions (MRRT::transitionStatistics()), from MRRT's own
+ *   PlannerData properties (planners/MRRT.h; Benchmark copies them into every run):
  *   "mrrt_attempts INTEGER", "mrrt_projection_failures INTEGER",
  *   "mrrt_path_projection_failures INTEGER", "mrrt_collisions INTEGER",
  *   "mrrt_extension_successes INTEGER", "mrrt_connections INTEGER".
@@ -85,6 +85,20 @@ namespace ot = ompl::tools;
 
 namespace
 {
+    /** The totals of MRRT's PlannerData properties (planners/MRRT.h) the table shows, in its order. */
+    const std::vector<std::string> &mrrtTotals()
+    {
+        static const std::vector<std::string> names{"mrrt_nodes",
+                                                    "mrrt_components",
+                                                    "mrrt_attempts",
+                                                    "mrrt_projection_failures",
+                                                    "mrrt_path_projection_failures",
+                                                    "mrrt_collisions",
+                                                    "mrrt_extension_successes",
+                                                    "mrrt_connections"};
+        return names;
+    }
+
     std::string toString(double v)
     {
         std::ostringstream out;
@@ -139,7 +153,7 @@ namespace
                 s.maxOverrun = std::max(s.maxOverrun, times.back() - timeLimit);
             if (run.count("mrrt_nodes INTEGER"))
                 s.isMrrt = true;
-            for (const std::string &counter : tools::mrrtRunProperties())
+            for (const std::string &counter : mrrtTotals())
                 sums[counter] += benchmarks::runProperty<double>(run, counter + " INTEGER", 0.0);
         }
         s.medianTime = benchmarks::median(times);
@@ -202,7 +216,6 @@ namespace
     void prepare(ot::Benchmark &b)
     {
         b.setPreRunEvent(&clearPlanner);
-        b.setPostRunEvent(&tools::addMrrtRunProperties);
     }
 
     /** How late MRRT returns after its termination condition fires. ompl::tools::Benchmark's own
@@ -349,7 +362,7 @@ namespace
                 const int widths[] = {10, 7, 10, 10, 10, 10, 10, 9};  // as the header's
                 for (std::size_t k = 0; k < 8; ++k)
                     if (p.isMrrt)
-                        std::cout << std::setw(widths[k]) << p.means.at(tools::mrrtRunProperties()[k]);
+                        std::cout << std::setw(widths[k]) << p.means.at(mrrtTotals()[k]);
                     else
                         std::cout << std::setw(widths[k]) << "-";
                 std::cout << std::defaultfloat << "\n";

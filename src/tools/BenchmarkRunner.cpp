@@ -58,44 +58,6 @@ namespace ompl_manip
                    runProperty<int>(run, "approximate solution BOOLEAN", 0) == 0;
         }
 
-        const std::vector<std::string> &mrrtRunProperties()
-        {
-            static const std::vector<std::string> names{"mrrt_nodes",
-                                                        "mrrt_components",
-                                                        "mrrt_attempts",
-                                                        "mrrt_projection_failures",
-                                                        "mrrt_path_projection_failures",
-                                                        "mrrt_collisions",
-                                                        "mrrt_extension_successes",
-                                                        "mrrt_connections"};
-            return names;
-        }
-
-        void addMrrtRunProperties(const ompl::base::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
-        {
-            auto mrrt = std::dynamic_pointer_cast<planners::MRRT>(planner);
-            if (!mrrt)
-                return;
-            planners::TransitionStatistics total;
-            for (const planners::TransitionStatistics &t : mrrt->transitionStatistics())
-            {
-                total.attempts += t.attempts;
-                total.projectionFailures += t.projectionFailures;
-                total.pathProjectionFailures += t.pathProjectionFailures;
-                total.collisions += t.collisions;
-                total.successes += t.successes;
-                total.connections += t.connections;
-            }
-            run["mrrt_nodes INTEGER"] = std::to_string(mrrt->nodeCount());
-            run["mrrt_components INTEGER"] = std::to_string(mrrt->componentCount());
-            run["mrrt_attempts INTEGER"] = std::to_string(total.attempts);
-            run["mrrt_projection_failures INTEGER"] = std::to_string(total.projectionFailures);
-            run["mrrt_path_projection_failures INTEGER"] = std::to_string(total.pathProjectionFailures);
-            run["mrrt_collisions INTEGER"] = std::to_string(total.collisions);
-            run["mrrt_extension_successes INTEGER"] = std::to_string(total.successes);
-            run["mrrt_connections INTEGER"] = std::to_string(total.connections);
-        }
-
         std::string plannerDisplayName(const std::string &logName)
         {
             for (const char *prefix : plannerPrefixes)
@@ -248,7 +210,6 @@ namespace ompl_manip
             std::size_t done = 0;
             const auto started = std::chrono::steady_clock::now();
             auto postRun = [&](const ompl::base::PlannerPtr &planner, ot::Benchmark::RunProperties &run) {
-                addMrrtRunProperties(planner, run);
                 ++done;
                 if (!options_.progress)
                     return;

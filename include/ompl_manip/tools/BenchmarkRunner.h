@@ -14,8 +14,10 @@
  * <name>.db`) and the plot (plot_benchmark.py) are made by the program from the log (`ompl-manip
  * benchmark` writes <name>.db and <name>.png next to the log).
  *
- * Every run of an MRRT planner also records MRRT's roadmap size and per-transition counter
- * totals as run properties (addMrrtRunProperties), which become columns of the `runs` table.
+ * Every run of an MRRT planner also records MRRT's roadmap size and per-transition counters:
+ * MRRT puts them in its PlannerData properties, which ompl::tools::Benchmark copies into the run's
+ * properties (columns of the `runs` table; planners/MRRT.h lists them), as any Benchmark of MRRT
+ * does, this runner or a user's own.
  */
 #ifndef OMPL_MANIP_TOOLS_BENCHMARK_RUNNER_
 #define OMPL_MANIP_TOOLS_BENCHMARK_RUNNER_
@@ -76,19 +78,6 @@ namespace ompl_manip
         /** \brief Whether a recorded run found an exact solution (OMPL's "solved" also holds for an
             approximate one). */
         bool runSolvedExactly(const ompl::tools::Benchmark::RunProperties &run);
-
-        /** \brief The run properties addMrrtRunProperties adds (without their " INTEGER" type):
-            mrrt_nodes, mrrt_components, mrrt_attempts, mrrt_projection_failures,
-            mrrt_path_projection_failures, mrrt_collisions, mrrt_extension_successes,
-            mrrt_connections. */
-        const std::vector<std::string> &mrrtRunProperties();
-
-        /** \brief A post-run event (ompl::tools::Benchmark::setPostRunEvent) for MRRT planners: the
-            roadmap's nodes and connected components, and the totals over the graph's transitions of
-            MRRT::transitionStatistics() (attempts, projection failures, path projection failures,
-            collisions, extension successes, connections), as INTEGER properties. Does nothing for
-            other planners. */
-        void addMrrtRunProperties(const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run);
 
         /** \brief The OMPL log's planner name without its "geometric_" (or "control_") prefix. */
         std::string plannerDisplayName(const std::string &logName);

@@ -77,6 +77,7 @@ set(OMPL_MANIP_SOURCES
   src/tools/ManipulationProblem.cpp
   src/tools/Scenario.cpp
   src/tools/BenchmarkRunner.cpp
+  src/tools/PlannerRegistry.cpp
 )
 function(ompl_manip_add_library NAME)
   add_library(${NAME} SHARED ${OMPL_MANIP_SOURCES})
@@ -86,7 +87,33 @@ function(ompl_manip_add_library NAME)
     ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
   target_link_libraries(${NAME} PUBLIC
     ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${urdfdom_LIBRARIES}
-    PRIVATE assimp::assimp tinyxml2::tinyxml2 yaml-cpp Boost::filesystem)
+    PRIVATE assimp::assimp tinyxml2::tinyxml2 yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
+  # What a plugin was compiled against (tools/Plugin.h): the version and the library copy. PUBLIC,
+  # so plugins (and everything else) linking this copy see its own name.
+  target_compile_definitions(${NAME} PUBLIC OMPL_MANIP_VERSION="${PROJECT_VERSION}" OMPL_MANIP_LIBRARY_NAME="${NAME}")
+endfunction()
+
+# ompl_manip_add_plugin(TARGET LIBRARY OUTPUT_NAME NAME DIRECTORY DIR SOURCES...): a plugin
+# (tools/Plugin.h) as a MODULE library linking the library copy LIBRARY (ompl_manip or
+# ompl_manip_ndebug), written to DIR as lib<NAME>.so. Default directory of a copy:
+# $<TARGET_FILE_DIR:LIBRARY>/LIBRARY/plugins, where PlannerRegistry looks (the installed layout:
+# <prefix>/lib/libompl_manip.so, <prefix>/lib/ompl_manip/plugins/).
+function(ompl_manip_add_plugin TARGET LIBRARY)
+  cmake_parse_arguments(ARG "" "OUTPUT_NAME;DIRECTORY" "" ${ARGN})
+  if(NOT ARG_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "ompl_manip_add_plugin(${TARGET} ...): no source files given")
+  endif()
+  if(NOT ARG_OUTPUT_NAME)
+    set(ARG_OUTPUT_NAME ${TARGET})
+  endif()
+  if(NOT ARG_DIRECTORY)
+    set(ARG_DIRECTORY $<TARGET_FILE_DIR:${LIBRARY}>/${LIBRARY}/plugins)
+  endif()
+  add_library(${TARGET} MODULE ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${TARGET} PRIVATE ${LIBRARY})
+  # Installed next to <prefix>/lib/libompl_manip.so, two levels up.
+  set_target_properties(${TARGET} PROPERTIES OUTPUT_NAME ${ARG_OUTPUT_NAME}
+                        LIBRARY_OUTPUT_DIRECTORY ${ARG_DIRECTORY} INSTALL_RPATH "$ORIGIN/../..")
 endfunction()
 ompl_manip_add_library(ompl_manip)
 
@@ -103,13 +130,23 @@ elseif(OMPL_MANIP_BUILD_BENCHMARKS)
   target_compile_definitions(ompl_manip_ndebug PUBLIC NDEBUG)
 endif()
 
+# ompl_manip's own planners (MRRT, ContinuousRRT) come to the planner registry from a plugin,
+# built for each library copy into the copy's plugin directory.
+add_subdirectory(plugins)
+
 # The command-line program: plan, benchmark and draw the graphs of a scenario file.
 add_executable(ompl-manip src/tools/ompl_manip_main.cpp)
 target_link_libraries(ompl-manip PRIVATE ompl_manip yaml-cpp)
+add_dependencies(ompl-manip ompl_manip_planners)
 # The same program without assertions, for `ompl-manip benchmark` runs (./run bench): a benchmark.
 if(OMPL_MANIP_BUILD_BENCHMARKS)
   add_executable(ompl-manip-ndebug src/tools/ompl_manip_main.cpp)
   target_link_libraries(ompl-manip-ndebug PRIVATE ompl_manip_ndebug yaml-cpp)
+  if(TARGET ompl_manip_planners_ndebug)  # the plugin of the library copy it links (plugins/)
+    add_dependencies(ompl-manip-ndebug ompl_manip_planners_ndebug)
+  else()
+    add_dependencies(ompl-manip-ndebug ompl_manip_planners)
+  endif()
 endif()
 
 # The benchmark runner finds benchmarks/scripts/plot_benchmark.py in the source tree.

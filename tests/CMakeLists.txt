@@ -137,3 +137,51 @@ add_test(NAME BadInputCorpus.EveryMutationIsANamedErrorOrADocumentedAcceptance
                  --stride ${corpus_stride} --jobs 2)
 set_tests_properties(BadInputCorpus.EveryMutationIsANamedErrorOrADocumentedAcceptance PROPERTIES
                      TIMEOUT 1500 RUN_SERIAL TRUE)
+
+# The planner registry and its plugins (tools/PlannerRegistry.h, tools/Plugin.h). The test plugins
+# are built for the tests only, each into its own directory under plugins/ of this build directory
+# (good/: the one OMPL_MANIP_PLUGIN_PATH names; same_name/: two that register one name).
+set(test_plugins ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+ompl_manip_add_plugin(test_plugin_good ompl_manip DIRECTORY ${test_plugins}/good
+                      OUTPUT_NAME ompl_manip_test_planner plugins/test_planner_plugin.cpp)
+ompl_manip_add_plugin(test_plugin_same_name_a ompl_manip DIRECTORY ${test_plugins}/same_name
+                      OUTPUT_NAME same_name_a plugins/registering_plugin.cpp)
+target_compile_definitions(test_plugin_same_name_a PRIVATE TEST_PLUGIN_FIRST_NAME="FirstOfA" TEST_PLUGIN_PLANNER_NAME="SameName")
+ompl_manip_add_plugin(test_plugin_same_name_b ompl_manip DIRECTORY ${test_plugins}/same_name
+                      OUTPUT_NAME same_name_b plugins/registering_plugin.cpp)
+target_compile_definitions(test_plugin_same_name_b PRIVATE TEST_PLUGIN_FIRST_NAME="FirstOfB" TEST_PLUGIN_PLANNER_NAME="SameName")
+ompl_manip_add_plugin(test_plugin_rrtconnect ompl_manip DIRECTORY ${test_plugins}/bad
+                      OUTPUT_NAME rrtconnect plugins/registering_plugin.cpp)
+target_compile_definitions(test_plugin_rrtconnect PRIVATE TEST_PLUGIN_FIRST_NAME="FirstOfRRTConnectPlugin" TEST_PLUGIN_PLANNER_NAME="RRTConnect")
+ompl_manip_add_plugin(test_plugin_throwing ompl_manip DIRECTORY ${test_plugins}/bad
+                      OUTPUT_NAME throwing plugins/throwing_plugin.cpp)
+ompl_manip_add_plugin(test_plugin_no_entry ompl_manip DIRECTORY ${test_plugins}/bad
+                      OUTPUT_NAME no_entry plugins/no_entry_plugin.cpp)
+foreach(kind abi version library)
+  ompl_manip_add_plugin(test_plugin_wrong_${kind} ompl_manip DIRECTORY ${test_plugins}/bad
+                        OUTPUT_NAME wrong_${kind} plugins/mismatch_plugin.cpp)
+endforeach()
+target_compile_definitions(test_plugin_wrong_abi PRIVATE TEST_ABI=999 TEST_VERSION="${PROJECT_VERSION}" TEST_LIBRARY="ompl_manip")
+target_compile_definitions(test_plugin_wrong_version PRIVATE TEST_ABI=OMPL_MANIP_PLUGIN_ABI_VERSION TEST_VERSION="0.0.0-test" TEST_LIBRARY="ompl_manip")
+target_compile_definitions(test_plugin_wrong_library PRIVATE TEST_ABI=OMPL_MANIP_PLUGIN_ABI_VERSION TEST_VERSION="${PROJECT_VERSION}" TEST_LIBRARY="ompl_manip_other")
+ompl_manip_add_test(test_planner_registry test_planner_registry.cpp)
+target_link_libraries(test_planner_registry PRIVATE ompl_manip_demo_scenes)  # the UR5 trivial problem
+set(test_plugin_targets test_plugin_good test_plugin_same_name_a test_plugin_same_name_b test_plugin_rrtconnect
+    test_plugin_throwing test_plugin_no_entry test_plugin_wrong_abi test_plugin_wrong_version test_plugin_wrong_library)
+add_dependencies(test_planner_registry ompl_manip_planners ${test_plugin_targets})
+target_compile_definitions(test_planner_registry PRIVATE
+  TEST_PLUGIN_DIR="${test_plugins}"
+  TEST_PLUGIN_GOOD="$<TARGET_FILE:test_plugin_good>"
+  TEST_PLUGIN_RRTCONNECT="$<TARGET_FILE:test_plugin_rrtconnect>"
+  TEST_PLUGIN_THROWING="$<TARGET_FILE:test_plugin_throwing>"
+  TEST_PLUGIN_NO_ENTRY="$<TARGET_FILE:test_plugin_no_entry>"
+  TEST_PLUGIN_WRONG_ABI="$<TARGET_FILE:test_plugin_wrong_abi>"
+  TEST_PLUGIN_WRONG_VERSION="$<TARGET_FILE:test_plugin_wrong_version>"
+  TEST_PLUGIN_WRONG_LIBRARY="$<TARGET_FILE:test_plugin_wrong_library>"
+  OMPL_MANIP_DEFAULT_PLUGIN="$<TARGET_FILE:ompl_manip_planners>")
+# The plugin built against the library copy without assertions (when that is a second library):
+# this suite, linked against ompl_manip, must refuse it without loading it.
+if(TARGET ompl_manip_planners_ndebug)
+  add_dependencies(test_planner_registry ompl_manip_planners_ndebug)
+  target_compile_definitions(test_planner_registry PRIVATE OMPL_MANIP_NDEBUG_PLUGIN="$<TARGET_FILE:ompl_manip_planners_ndebug>")
+endif()

@@ -242,6 +242,7 @@ TEST(PlannerRegistry, ListingHasEachPlannerWithItsParameters)
     const std::string text = table.str();
     EXPECT_THAT(text, HasSubstr("RRTConnect"));
     EXPECT_THAT(text, HasSubstr("transition_weights"));
+    EXPECT_THAT(text, Not(HasSubstr(" \n")));  // no trailing blanks
     // One line per type and per parameter.
     std::size_t lines = std::count(text.begin(), text.end(), '\n');
     std::size_t expectedLines = 0;

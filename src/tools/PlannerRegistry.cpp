@@ -540,11 +540,12 @@ namespace ompl_manip
                     out << "  (" << d.error << ")\n";
                 for (const auto &p : d.parameters)
                 {
-                    out << "  " << std::left << std::setw(static_cast<int>(nameWidth - 2)) << p.name << "  "
-                        << std::setw(static_cast<int>(valueWidth)) << p.defaultValue;
-                    if (!p.rangeSuggestion.empty())
-                        out << "  " << p.rangeSuggestion;
-                    out << '\n';
+                    std::ostringstream line;
+                    line << "  " << std::left << std::setw(static_cast<int>(nameWidth - 2)) << p.name << "  "
+                         << std::setw(static_cast<int>(valueWidth)) << p.defaultValue << "  " << p.rangeSuggestion;
+                    std::string text = line.str();
+                    text.erase(text.find_last_not_of(' ') + 1);  // no padding at the end of the line
+                    out << text << '\n';
                 }
             }
             out << std::right;

@@ -16,7 +16,7 @@
 #include <ompl_manip/tools/ManipulationProblem.h>
 #include <ompl_manip/tools/Plugin.h>
 #include <ompl_manip/tools/PlannerRegistry.h>
-#include <ompl_manip/tools/Scenario.h>
+#include <ompl_manip/tools/ScenarioWorld.h>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/rrt/RRT.h>

@@ -17,6 +17,7 @@
 #include <ompl_manip/graph/GraphStateSpace.h>
 #include <ompl_manip/planners/MRRT.h>
 #include <ompl_manip/tools/BenchmarkRunner.h>
+#include <ompl_manip/tools/PlannerRegistry.h>
 #include <ompl_manip/tools/ScenarioPlanners.h>
 #include <ompl_manip/tools/ScenarioWorld.h>
 
@@ -682,10 +683,31 @@ namespace
         std::vector<std::string> messages_;
     };
 
+    /** The plugins of --plugin-path, after those of the default search path (which the registry
+        loads when it is first used). */
+    void loadPluginPath(const Arguments &a)
+    {
+        tools::PlannerRegistry &registry = tools::PlannerRegistry::instance();
+        for (const std::string &dir : a.pluginPath)
+            registry.loadPlugins(dir, true, "--plugin-path");
+    }
+
     int runPlanners(const Arguments &a)
     {
-        for (const std::string &type : tools::plannerTypes())
-            std::cout << type << "\n";
+        loadPluginPath(a);
+        const tools::PlannerRegistry &registry = tools::PlannerRegistry::instance();
+        tools::printPlannerDescriptions(std::cout, registry.describe());
+        std::cout << "\nplugin directories searched:\n";
+        for (const tools::PluginSearchDirectory &d : registry.searchedDirectories())
+            std::cout << "  " << d.path << " (" << d.source << (d.found ? "" : ", absent") << ")\n";
+        std::cout << "plugins loaded:\n";
+        for (const tools::LoadedPlugin &p : registry.loadedPlugins())
+        {
+            std::cout << "  " << p.file << " (ompl_manip " << p.version << "):";
+            for (const std::string &type : p.plannerTypes)
+                std::cout << " " << type;
+            std::cout << "\n";
+        }
         return 0;
     }
 
@@ -701,6 +723,7 @@ namespace
         // The file is read once (loadScenario builds nothing random), then ompl::RNG is seeded before
         // anything random exists: each OMPL planner or sampler draws its own seed from ompl::RNG when
         // it is made, and ompl::RNG::setSeed only takes effect before the first one.
+        loadPluginPath(a);
         tools::Scenario scenario = tools::loadScenario(a.scenario);
         const std::string file = scenario.file;
         const unsigned int seed = a.seed ? *a.seed : scenario.seed;

@@ -5,20 +5,12 @@
 
 #include "ScenarioMessages.h"
 
-#include "ompl_manip/planners/ContinuousRRT.h"
-#include "ompl_manip/planners/Interruptible.h"
-#include "ompl_manip/planners/MRRT.h"
+#include "ompl_manip/tools/PlannerRegistry.h"
+
 
 #include <ompl/base/GenericParam.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include <algorithm>
 #include <cctype>
@@ -38,42 +30,11 @@ namespace ompl_manip
         {
             // ------------------------------------------------------------------------- the planners
 
-            struct PlannerType
-            {
-                const char *name;
-                std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)> create;
-            };
-
-            template <typename P>
-            ompl::base::PlannerPtr make(const ompl::base::SpaceInformationPtr &si)
-            {
-                return std::make_shared<P>(si);
-            }
-
-            const std::vector<PlannerType> &plannerTable()
-            {
-                static const std::vector<PlannerType> table = {
-                    {"MRRT", make<planners::MRRT>},
-                    // Stock planners see ompl_manip's projections and walks stop when their time is up
-                    // (planners/Interruptible.h): RRTConnect's connect loop does not poll it itself.
-                    {"RRTConnect", make<planners::Interruptible<ompl::geometric::RRTConnect>>},
-                    {"RRT", make<planners::Interruptible<ompl::geometric::RRT>>},
-                    {"BiTRRT", make<planners::Interruptible<ompl::geometric::BiTRRT>>},
-                    {"KPIECE1", make<planners::Interruptible<ompl::geometric::KPIECE1>>},
-                    {"PRM", make<planners::Interruptible<ompl::geometric::PRM>>},
-                    {"LazyPRM", make<planners::Interruptible<ompl::geometric::LazyPRM>>},
-                    {"EST", make<planners::Interruptible<ompl::geometric::EST>>},
-                    {"ContinuousRRT", make<planners::ContinuousRRT>},
-                };
-                return table;
-            }
-
+            /** A planner of a registered type, or null if the type is unknown. */
             ompl::base::PlannerPtr createPlanner(const std::string &type, const ompl::base::SpaceInformationPtr &si)
             {
-                for (const auto &t : plannerTable())
-                    if (type == t.name)
-                        return t.create(si);
-                return nullptr;
+                const PlannerRegistry &registry = PlannerRegistry::instance();
+                return registry.find(type) ? registry.create(type, si) : nullptr;
             }
 
             template <typename T>
@@ -243,10 +204,7 @@ namespace ompl_manip
 
         std::vector<std::string> plannerTypes()
         {
-            std::vector<std::string> names;
-            for (const auto &t : plannerTable())
-                names.emplace_back(t.name);
-            return names;
+            return PlannerRegistry::instance().names();
         }
 
         ompl::base::PlannerPtr makePlanner(const PlannerSpec &spec, const ompl::base::SpaceInformationPtr &si,

@@ -22,10 +22,9 @@ namespace ompl_manip
 {
     namespace tools
     {
-        /** \brief Planner types a scenario may name: MRRT, RRTConnect, RRT, BiTRRT, KPIECE1, PRM,
-            LazyPRM, EST (OMPL's geometric planners on the GraphStateSpace) and ContinuousRRT (a
-            GraphStateSpace is a FoliatedStateSpace without constraints of its own: there it is a
-            bidirectional RRT whose motions the graph's transitions must admit, like the others). */
+        /** \brief Planner types a scenario may name: those of PlannerRegistry::instance()
+            (tools/PlannerRegistry.h: OMPL's geometric planners, MRRT and ContinuousRRT from the
+            plugin of plugins/, and the types of any plugin on the search path), in its order. */
         std::vector<std::string> plannerTypes();
         /** \brief A planner of a type on `si`, its name and parameters set; throws ScenarioError on an
             unknown type or parameter, or a value the parameter rejects (naming the file, the planner,

@@ -35,6 +35,7 @@ if(OMPL_MANIP_SANITIZE)
 endif()
 
 find_package(ompl REQUIRED)
+include(cmake/ompl_manipOmplTarget.cmake)  # ompl::ompl (Debian's OMPL 1.5 defines no target)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -43,8 +44,44 @@ find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
 find_package(tinyxml2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# The install layout (GNUInstallDirs, relative to the install prefix): headers in
+# ${CMAKE_INSTALL_INCLUDEDIR}/ompl_manip, libompl_manip.so in ${CMAKE_INSTALL_LIBDIR}, ompl-manip in
+# ${CMAKE_INSTALL_BINDIR}, and
+#   OMPL_MANIP_INSTALL_CMAKEDIR   the CMake package (ompl_manipConfig.cmake, ompl_manipTargets.cmake)
+#   OMPL_MANIP_INSTALL_DATADIR    scripts/plot_benchmark.py, demos/models/, benchmarks/scenarios/
+#                                 (the scenarios' model paths ../../demos/models/... resolve there)
+#   OMPL_MANIP_INSTALL_PLUGINDIR  plugin libraries (install(TARGETS <plugin> LIBRARY DESTINATION
+#                                 ${OMPL_MANIP_INSTALL_PLUGINDIR})); util::pluginDirectory() at run time
+# The library finds the data and plugin directories from its own location by these relative
+# paths (util/InstallLayout.h), so that an installation is relocatable and holds no path of the
+# build machine. The build tree mirrors the layout: the library is built into
+# <build>/${CMAKE_INSTALL_LIBDIR}, <build>/${OMPL_MANIP_INSTALL_DATADIR} links to the source's data.
+include(GNUInstallDirs)
+foreach(dir CMAKE_INSTALL_LIBDIR CMAKE_INSTALL_DATADIR CMAKE_INSTALL_BINDIR CMAKE_INSTALL_INCLUDEDIR)
+  if(IS_ABSOLUTE "${${dir}}")
+    message(FATAL_ERROR "${dir} is '${${dir}}': ompl_manip installs relocatably, its install "
+                        "directories must be relative to the prefix")
+  endif()
+endforeach()
+set(OMPL_MANIP_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/ompl_manip")
+set(OMPL_MANIP_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/ompl_manip")
+set(OMPL_MANIP_INSTALL_PLUGINDIR "${CMAKE_INSTALL_LIBDIR}/ompl_manip/plugins")
+file(RELATIVE_PATH OMPL_MANIP_LIBRARY_TO_DATA_DIR "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${OMPL_MANIP_INSTALL_DATADIR}")
+file(RELATIVE_PATH OMPL_MANIP_LIBRARY_TO_PLUGIN_DIR "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${OMPL_MANIP_INSTALL_PLUGINDIR}")
+file(RELATIVE_PATH OMPL_MANIP_BIN_TO_LIBRARY_DIR "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
+foreach(data benchmarks/scripts:scripts demos/models:demos/models benchmarks/scenarios:benchmarks/scenarios)
+  string(REPLACE ":" ";" data "${data}")
+  list(GET data 0 from)
+  list(GET data 1 to)
+  get_filename_component(parent "${PROJECT_BINARY_DIR}/${OMPL_MANIP_INSTALL_DATADIR}/${to}" DIRECTORY)
+  file(MAKE_DIRECTORY "${parent}")
+  file(CREATE_LINK "${PROJECT_SOURCE_DIR}/${from}" "${PROJECT_BINARY_DIR}/${OMPL_MANIP_INSTALL_DATADIR}/${to}"
+       SYMBOLIC COPY_ON_ERROR)
+endforeach()
+
 set(OMPL_MANIP_SOURCES
   src/util/Interrupt.cpp
+  src/util/InstallLayout.cpp
   src/util/Text.cpp
   src/model/LieGroup.cpp
   src/model/ConfigurationSpace.cpp
@@ -78,17 +115,38 @@ set(OMPL_MANIP_SOURCES
   src/tools/Scenario.cpp
   src/tools/BenchmarkRunner.cpp
 )
+# Compiled-in file names (__FILE__ of assert(), debug information) relative to the source and build
+# trees, so that no installed file holds a path of this machine.
+set(OMPL_MANIP_PREFIX_MAPS "-ffile-prefix-map=${PROJECT_BINARY_DIR}/=" "-ffile-prefix-map=${PROJECT_SOURCE_DIR}/=")
+# PUBLIC dependencies are those the installed headers include (OMPL, Eigen, FCL in collision/);
+# ompl_manipConfig.cmake finds them again. The others stay PRIVATE (a shared library's private
+# dependencies are not part of its exported interface).
 function(ompl_manip_add_library NAME)
   add_library(${NAME} SHARED ${OMPL_MANIP_SOURCES})
   target_include_directories(${NAME} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:include>
-    ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${urdfdom_INCLUDE_DIRS})
   target_link_libraries(${NAME} PUBLIC
-    ${OMPL_LIBRARIES} Eigen3::Eigen fcl ${urdfdom_LIBRARIES}
-    PRIVATE assimp::assimp tinyxml2::tinyxml2 yaml-cpp Boost::filesystem)
+    ompl::ompl Eigen3::Eigen fcl
+    PRIVATE ${urdfdom_LIBRARIES} assimp::assimp tinyxml2::tinyxml2 yaml-cpp Boost::filesystem ${CMAKE_DL_LIBS})
+  target_compile_options(${NAME} PRIVATE ${OMPL_MANIP_PREFIX_MAPS})
+  set_target_properties(${NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 endfunction()
 ompl_manip_add_library(ompl_manip)
+add_library(ompl_manip::ompl_manip ALIAS ompl_manip)
+# 0.x: minor versions may break the ABI, so the soname carries major.minor (libompl_manip.so.0.1).
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(OMPL_MANIP_SOVERSION "${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}")
+  set(OMPL_MANIP_COMPATIBILITY SameMinorVersion)
+else()
+  set(OMPL_MANIP_SOVERSION "${PROJECT_VERSION_MAJOR}")
+  set(OMPL_MANIP_COMPATIBILITY SameMajorVersion)
+endif()
+set_target_properties(ompl_manip PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${OMPL_MANIP_SOVERSION})
+set_property(SOURCE src/util/InstallLayout.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  OMPL_MANIP_LIBRARY_TO_DATA_DIR="${OMPL_MANIP_LIBRARY_TO_DATA_DIR}"
+  OMPL_MANIP_LIBRARY_TO_PLUGIN_DIR="${OMPL_MANIP_LIBRARY_TO_PLUGIN_DIR}")
 
 # Benchmarks measure the code without assert() and without Eigen's own checks (eigen_assert, on
 # unless NDEBUG): DESIGN.md, "Benchmarks are built optimized without assertions (NDEBUG); tests keep
@@ -106,15 +164,14 @@ endif()
 # The command-line program: plan, benchmark and draw the graphs of a scenario file.
 add_executable(ompl-manip src/tools/ompl_manip_main.cpp)
 target_link_libraries(ompl-manip PRIVATE ompl_manip yaml-cpp)
+target_compile_options(ompl-manip PRIVATE ${OMPL_MANIP_PREFIX_MAPS})
+# Installed, it finds libompl_manip.so from its own directory, whatever the prefix.
+set_target_properties(ompl-manip PROPERTIES INSTALL_RPATH "$ORIGIN/${OMPL_MANIP_BIN_TO_LIBRARY_DIR}")
 # The same program without assertions, for `ompl-manip benchmark` runs (./run bench): a benchmark.
 if(OMPL_MANIP_BUILD_BENCHMARKS)
   add_executable(ompl-manip-ndebug src/tools/ompl_manip_main.cpp)
   target_link_libraries(ompl-manip-ndebug PRIVATE ompl_manip_ndebug yaml-cpp)
 endif()
-
-# The benchmark runner finds benchmarks/scripts/plot_benchmark.py in the source tree.
-set_property(SOURCE src/tools/BenchmarkRunner.cpp APPEND PROPERTY
-  COMPILE_DEFINITIONS OMPL_MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The demo scenes library is needed by benchmarks and tests too.
 if(TRUE)
@@ -128,6 +185,25 @@ if(OMPL_MANIP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-install(TARGETS ompl_manip LIBRARY DESTINATION lib)
-install(TARGETS ompl-manip RUNTIME DESTINATION bin)
-install(DIRECTORY include/ompl_manip DESTINATION include)
+# Installation (`cmake --install build --prefix P`): the layout above and the CMake package, for
+# `find_package(ompl_manip)` and `target_link_libraries(... ompl_manip::ompl_manip)` downstream
+# (demos/downstream/). ompl_manip_ndebug and the demo scenes are not installed.
+install(TARGETS ompl_manip EXPORT ompl_manipTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS ompl-manip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ompl_manip DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(PROGRAMS benchmarks/scripts/plot_benchmark.py DESTINATION ${OMPL_MANIP_INSTALL_DATADIR}/scripts)
+install(DIRECTORY demos/models/ DESTINATION ${OMPL_MANIP_INSTALL_DATADIR}/demos/models)
+install(DIRECTORY benchmarks/scenarios/ DESTINATION ${OMPL_MANIP_INSTALL_DATADIR}/benchmarks/scenarios
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "_*" EXCLUDE)
+
+include(CMakePackageConfigHelpers)
+install(EXPORT ompl_manipTargets NAMESPACE ompl_manip:: DESTINATION ${OMPL_MANIP_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/ompl_manipConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/ompl_manipConfig.cmake"
+  INSTALL_DESTINATION ${OMPL_MANIP_INSTALL_CMAKEDIR}
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR OMPL_MANIP_INSTALL_DATADIR OMPL_MANIP_INSTALL_PLUGINDIR)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/ompl_manipConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY ${OMPL_MANIP_COMPATIBILITY})
+install(FILES "${PROJECT_BINARY_DIR}/ompl_manipConfig.cmake" "${PROJECT_BINARY_DIR}/ompl_manipConfigVersion.cmake"
+              cmake/ompl_manipOmplTarget.cmake
+        DESTINATION ${OMPL_MANIP_INSTALL_CMAKEDIR})

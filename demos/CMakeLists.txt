@@ -1,4 +1,6 @@
 # Scenes shared by the demos, the benchmarks and the tests.
+# (downstream/ is a project of its own, built against an installed ompl_manip by the test
+# Downstream.BuildsAndRunsAgainstInstalledPackage; this build does not add it.)
 add_library(ompl_manip_demo_scenes STATIC scenes/DemoScenes.cpp scenes/ManipulationProblems.cpp)
 target_include_directories(ompl_manip_demo_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 target_link_libraries(ompl_manip_demo_scenes PUBLIC ompl_manip)

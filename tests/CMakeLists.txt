@@ -87,6 +87,9 @@ target_link_libraries(test_manipulation_problems PRIVATE ompl_manip_demo_scenes)
 ompl_manip_add_test(test_documentation test_documentation.cpp)
 # bad input: what is read from URDF and documentation files (model/UrdfLoader.h, Documentation.h)
 ompl_manip_add_test(test_urdf_validation test_urdf_validation.cpp)
+# it silences urdfdom's console_bridge itself (urdfdom is a private dependency of the library)
+target_include_directories(test_urdf_validation PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(test_urdf_validation PRIVATE ${urdfdom_LIBRARIES})
 ompl_manip_add_test(test_documentation_validation test_documentation_validation.cpp)
 ompl_manip_add_test(test_affordance_constraints test_affordance_constraints.cpp)
 ompl_manip_add_test(test_graph_factory test_graph_factory.cpp)
@@ -137,3 +140,16 @@ add_test(NAME BadInputCorpus.EveryMutationIsANamedErrorOrADocumentedAcceptance
                  --stride ${corpus_stride} --jobs 2)
 set_tests_properties(BadInputCorpus.EveryMutationIsANamedErrorOrADocumentedAcceptance PROPERTIES
                      TIMEOUT 1500 RUN_SERIAL TRUE)
+
+# The installed package (top-level CMakeLists.txt, install()): tests/downstream/run_downstream_test.sh
+# installs this build into a fresh temporary prefix, builds demos/downstream (a separate project,
+# copied out of the source tree) against it alone and runs it: its torus path and its benchmark of
+# MRRT and RRT-Connect; no installed file may hold the source or build directory's path. Not under
+# the sanitizers (the downstream project is built without them, and its torus states are allocated
+# inside libompl, see NO_SANITIZER above).
+if(NOT OMPL_MANIP_SANITIZE)
+  add_test(NAME Downstream.BuildsAndRunsAgainstInstalledPackage
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(Downstream.BuildsAndRunsAgainstInstalledPackage PROPERTIES
+                       LABELS no_sanitizer TIMEOUT 600 PROCESSORS 2)
+endif()

@@ -3,6 +3,7 @@
 #include "ompl_manip/planners/MRRT.h"
 #include "ompl_manip/tools/ComparisonBenchmark.h"
 #include "ompl_manip/tools/Scenario.h"
+#include "ompl_manip/util/InstallLayout.h"
 
 #include <ompl/util/RandomNumbers.h>
 
@@ -16,10 +17,6 @@
 #include <map>
 #include <memory>
 #include <stdexcept>
-
-#ifndef OMPL_MANIP_SOURCE_DIR
-#error "OMPL_MANIP_SOURCE_DIR (the source tree, for benchmarks/scripts/plot_benchmark.py) is not defined"
-#endif
 
 namespace ompl_manip
 {
@@ -383,7 +380,8 @@ namespace ompl_manip
             {
                 const std::string python =
                     std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : std::string("python3");
-                const std::string script = std::string(OMPL_MANIP_SOURCE_DIR) + "/benchmarks/scripts/plot_benchmark.py";
+                // The installed script, or the build tree's link to the source tree's (util/InstallLayout.h).
+                const std::string script = (util::dataDirectory() / "scripts" / "plot_benchmark.py").string();
                 const std::string png = base + ".png";
                 if (!std::filesystem::exists(script))
                     messages << "plot script " << script << " not found: no plot written" << std::endl;

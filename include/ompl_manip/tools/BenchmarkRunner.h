@@ -9,8 +9,10 @@
  *   <name>.log   Benchmark::saveResultsToFile (OMPL's log format, accepted unchanged)
  *   <name>.db    `ompl_benchmark_statistics <name>.log -d <name>.db` (the database is deleted
  *                first: the tool appends to an existing one); not written if the tool is missing
- *   <name>.png   benchmarks/scripts/plot_benchmark.py on the database: solve time per planner
- *                (box plot), success rate (bars), node counts (box plot of `graph_states`)
+ *   <name>.png   benchmarks/scripts/plot_benchmark.py (found as scripts/plot_benchmark.py under
+ *                util::dataDirectory(), installed or in the build tree) on the database: solve
+ *                time per planner (box plot), success rate (bars), node counts (box plot of
+ *                `graph_states`)
  *   <name>.json  the per-planner results (BenchmarkResult::json)
  *
  * Every run of an MRRT planner also records MRRT's roadmap size and per-transition counter

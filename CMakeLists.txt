@@ -51,7 +51,9 @@ find_package(yaml-cpp REQUIRED)
 #   OMPL_MANIP_INSTALL_DATADIR    scripts/plot_benchmark.py, demos/models/, benchmarks/scenarios/
 #                                 (the scenarios' model paths ../../demos/models/... resolve there)
 #   OMPL_MANIP_INSTALL_PLUGINDIR  plugin libraries (install(TARGETS <plugin> LIBRARY DESTINATION
-#                                 ${OMPL_MANIP_INSTALL_PLUGINDIR})); util::pluginDirectory() at run time
+#                                 ${OMPL_MANIP_INSTALL_PLUGINDIR})); util::pluginDirectory() at run time,
+#                                 <build>/${OMPL_MANIP_INSTALL_PLUGINDIR} in the build tree (a plugin's
+#                                 LIBRARY_OUTPUT_DIRECTORY there keeps the build tree a mirror)
 # The library finds the data and plugin directories from its own location by these relative
 # paths (util/InstallLayout.h), so that an installation is relocatable and holds no path of the
 # build machine. The build tree mirrors the layout: the library is built into

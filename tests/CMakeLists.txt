@@ -140,6 +140,11 @@ add_test(NAME BadInputCorpus.EveryMutationIsANamedErrorOrADocumentedAcceptance
                  --stride ${corpus_stride} --jobs 2)
 set_tests_properties(BadInputCorpus.EveryMutationIsANamedErrorOrADocumentedAcceptance PROPERTIES
                      TIMEOUT 1500 RUN_SERIAL TRUE)
+# util::InstallLayout in the build tree (the installed case: the Downstream test below)
+ompl_manip_add_test(test_install_layout test_install_layout.cpp)
+target_compile_definitions(test_install_layout PRIVATE
+  OMPL_MANIP_TEST_LIBRARY_DIR="$<TARGET_FILE_DIR:ompl_manip>"
+  OMPL_MANIP_TEST_DATA_DIR="${PROJECT_BINARY_DIR}/${OMPL_MANIP_INSTALL_DATADIR}")
 
 # The installed package (top-level CMakeLists.txt, install()): tests/downstream/run_downstream_test.sh
 # installs this build into a fresh temporary prefix, builds demos/downstream (a separate project,

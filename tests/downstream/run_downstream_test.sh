@@ -8,7 +8,8 @@
 # torus and the benchmark), and checks
 #   - that CMake found ompl_manip in the prefix, and the program loads the prefix's library;
 #   - the program's exit status and summary, and that its .log holds both planners' runs;
-#   - that the installed ompl-manip runs without LD_LIBRARY_PATH (its RPATH);
+#   - that the installed ompl-manip runs without LD_LIBRARY_PATH (its RPATH) and benchmarks an
+#     installed scenario with the installed models, drawing its plot with the installed script;
 #   - that no installed file holds the source or the build directory's path.
 # Everything is written under one temporary directory, removed at the end.
 set -euo pipefail
@@ -58,6 +59,16 @@ fi
 
 step "installed ompl-manip runs without LD_LIBRARY_PATH"
 "$PREFIX/bin/ompl-manip" --help >"$TMP/help.txt" 2>&1 || { cat "$TMP/help.txt"; fail "ompl-manip --help"; }
+
+step "installed ompl-manip benchmarks an installed scenario (models and plot script from the prefix)"
+(cd "$TMP" && "$PREFIX/bin/ompl-manip" benchmark "$PREFIX/share/ompl_manip/benchmarks/scenarios/ur5_ball_in_box.yaml" \
+   --runs 1 --time 1 --output "$TMP/bench") >"$TMP/bench.txt" 2>&1 || { cat "$TMP/bench.txt"; fail "ompl-manip benchmark"; }
+[ -s "$TMP/bench/ur5_ball_in_box.log" ] || fail "ompl-manip benchmark wrote no log"
+if command -v ompl_benchmark_statistics >/dev/null 2>&1 && python3 -c 'import matplotlib' >/dev/null 2>&1; then
+  [ -s "$TMP/bench/ur5_ball_in_box.png" ] || { cat "$TMP/bench.txt"; fail "ompl-manip benchmark drew no plot (the installed script)"; }
+else
+  echo "(ompl_benchmark_statistics or matplotlib missing: the plot is not checked)"
+fi
 
 step "configure the downstream project (a copy, outside the source tree)"
 cp -r "$SRC/demos/downstream" "$TMP/downstream"

@@ -64,7 +64,9 @@ step "installed ompl-manip benchmarks an installed scenario (models and plot scr
 (cd "$TMP" && "$PREFIX/bin/ompl-manip" benchmark "$PREFIX/share/ompl_manip/benchmarks/scenarios/ur5_ball_in_box.yaml" \
    --runs 1 --time 1 --output "$TMP/bench") >"$TMP/bench.txt" 2>&1 || { cat "$TMP/bench.txt"; fail "ompl-manip benchmark"; }
 [ -s "$TMP/bench/ur5_ball_in_box.log" ] || fail "ompl-manip benchmark wrote no log"
-if command -v ompl_benchmark_statistics >/dev/null 2>&1 && python3 -c 'import matplotlib' >/dev/null 2>&1; then
+python=python3  # the one the benchmark runner calls (src/tools/BenchmarkRunner.cpp)
+[ -x /usr/bin/python3 ] && python=/usr/bin/python3
+if command -v ompl_benchmark_statistics >/dev/null 2>&1 && "$python" -c 'import matplotlib' >/dev/null 2>&1; then
   [ -s "$TMP/bench/ur5_ball_in_box.png" ] || { cat "$TMP/bench.txt"; fail "ompl-manip benchmark drew no plot (the installed script)"; }
 else
   echo "(ompl_benchmark_statistics or matplotlib missing: the plot is not checked)"

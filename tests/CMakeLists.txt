@@ -91,6 +91,9 @@ target_link_libraries(test_mrrt_ompl_results PRIVATE ompl_manip_demo_scenes)
 ompl_manip_add_test(test_documentation test_documentation.cpp)
 # bad input: what is read from URDF and documentation files (model/UrdfLoader.h, Documentation.h)
 ompl_manip_add_test(test_urdf_validation test_urdf_validation.cpp)
+# it silences urdfdom's console_bridge itself (urdfdom is a private dependency of the library)
+target_include_directories(test_urdf_validation PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(test_urdf_validation PRIVATE ${urdfdom_LIBRARIES})
 ompl_manip_add_test(test_documentation_validation test_documentation_validation.cpp)
 ompl_manip_add_test(test_affordance_constraints test_affordance_constraints.cpp)
 ompl_manip_add_test(test_graph_factory test_graph_factory.cpp)
@@ -191,4 +194,23 @@ target_compile_definitions(test_planner_registry PRIVATE
 if(TARGET ompl_manip_planners_ndebug)
   add_dependencies(test_planner_registry ompl_manip_planners_ndebug)
   target_compile_definitions(test_planner_registry PRIVATE OMPL_MANIP_NDEBUG_PLUGIN="$<TARGET_FILE:ompl_manip_planners_ndebug>")
+endif()
+
+# util::InstallLayout in the build tree (the installed case: the Downstream test below)
+ompl_manip_add_test(test_install_layout test_install_layout.cpp)
+target_compile_definitions(test_install_layout PRIVATE
+  OMPL_MANIP_TEST_LIBRARY_DIR="$<TARGET_FILE_DIR:ompl_manip>"
+  OMPL_MANIP_TEST_DATA_DIR="${PROJECT_BINARY_DIR}/${OMPL_MANIP_INSTALL_DATADIR}")
+
+# The installed package (top-level CMakeLists.txt, install()): tests/downstream/run_downstream_test.sh
+# installs this build into a fresh temporary prefix, builds demos/downstream (a separate project,
+# copied out of the source tree) against it alone and runs it: its torus path and its benchmark of
+# MRRT and RRT-Connect; no installed file may hold the source or build directory's path. Not under
+# the sanitizers (the downstream project is built without them, and its torus states are allocated
+# inside libompl, see NO_SANITIZER above).
+if(NOT OMPL_MANIP_SANITIZE)
+  add_test(NAME Downstream.BuildsAndRunsAgainstInstalledPackage
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(Downstream.BuildsAndRunsAgainstInstalledPackage PROPERTIES
+                       LABELS no_sanitizer TIMEOUT 600 PROCESSORS 2)
 endif()

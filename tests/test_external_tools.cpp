@@ -2,6 +2,8 @@
  * scripts found next to the program, statistics and plots that are written whole or not at all. */
 #include "ExternalTools.h"
 
+#include <ompl_manip/util/InstallLayout.h>
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -71,8 +73,13 @@ TEST(ExternalTools, ScriptsAreFoundThroughTheEnvironmentFirst)
     EXPECT_EQ(searched.front(), dir.string());
     searched.clear();
     EXPECT_EQ(cli::findScript("no_such_script.py", &searched), "");
-    // The environment, then two directories relative to this program.
-    EXPECT_EQ(searched.size(), 3u);
+    // The environment, then the library's data directory.
+    ASSERT_EQ(searched.size(), 2u);
+    EXPECT_EQ(searched[1], (ompl_manip::util::dataDirectory() / "scripts").string());
+    ::unsetenv("OMPL_MANIP_SCRIPTS_DIR");
+    searched.clear();
+    EXPECT_EQ(cli::findScript("plot_benchmark.py", &searched), (ompl_manip::util::dataDirectory() / "scripts" / "plot_benchmark.py").string());
+    EXPECT_EQ(searched.size(), 1u);
     ::unsetenv("OMPL_MANIP_SCRIPTS_DIR");
     fs::remove_all(dir);
 }

@@ -156,7 +156,8 @@ TEST(PlannerRegistry, DefaultDirectoryIsNextToTheRunningLibrary)
     EXPECT_EQ(tools::PlannerRegistry::defaultPluginDirectory(),
               fs::path(canonical(OMPL_MANIP_DEFAULT_PLUGIN)).parent_path().string());
     const fs::path library = tools::PlannerRegistry::libraryFile();
-    EXPECT_EQ(library.filename(), "libompl_manip.so");
+    // libompl_manip.so.<version> (the versioned file the soname links resolve to).
+    EXPECT_EQ(library.filename().string().rfind("libompl_manip.so", 0), 0u) << library;
     EXPECT_EQ(tools::PlannerRegistry::defaultPluginDirectory(), (library.parent_path() / "ompl_manip" / "plugins").string());
     EXPECT_EQ(tools::PlannerRegistry::libraryName(), "ompl_manip");
 }

@@ -1,5 +1,5 @@
 /* ompl_manip benchmarks — included first in every benchmark source (benchmarks/CMakeLists.txt):
- * a benchmark measures the code without assert() and Eigen's checks (DESIGN.md). */
+ * a benchmark measures the code without assert() and Eigen's checks (docs/ARCHITECTURE.md). */
 #ifndef OMPL_MANIP_BENCHMARKS_NO_ASSERTIONS_
 #define OMPL_MANIP_BENCHMARKS_NO_ASSERTIONS_
 

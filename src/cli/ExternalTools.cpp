@@ -1,5 +1,7 @@
 #include "ExternalTools.h"
 
+#include "ompl_manip/util/InstallLayout.h"
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -79,23 +81,18 @@ namespace ompl_manip
                         std::to_string(WIFSIGNALED(status) ? WTERMSIG(status) : 0));
         }
 
-        std::string programDirectory()
-        {
-            std::error_code ec;
-            const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-            return ec ? std::string() : exe.parent_path().string();
-        }
-
         std::string findScript(const std::string &name, std::vector<std::string> *searched)
         {
             std::vector<fs::path> dirs;
             if (const char *env = std::getenv("OMPL_MANIP_SCRIPTS_DIR"); env && *env)
                 dirs.emplace_back(env);
-            const std::string exeDir = programDirectory();
-            if (!exeDir.empty())
+            try
             {
-                dirs.push_back(fs::path(exeDir) / ".." / "share" / "ompl_manip" / "scripts");
-                dirs.push_back(fs::path(exeDir) / "share" / "ompl_manip" / "scripts");
+                dirs.push_back(util::dataDirectory() / "scripts");
+            }
+            catch (const std::exception &)
+            {
+                // The library cannot tell where it was loaded from: only the environment is left.
             }
             for (const fs::path &dir : dirs)
             {

@@ -8,13 +8,10 @@
  * standard output and error discarded; a tool that is missing or fails is reported on `messages`
  * and the file it should have written is left out, never half-written (it is deleted first).
  *
- * The plot script is looked up, in order, in
- *   $OMPL_MANIP_SCRIPTS_DIR (if set),
- *   <directory of the running program>/../share/ompl_manip/scripts   (an installed <prefix>/bin/
- *                                                                     program; build/benchmarks/),
- *   <directory of the running program>/share/ompl_manip/scripts      (build/ompl-manip);
- * the build copies benchmarks/scripts to <build>/share/ompl_manip/scripts, `cmake --install` to
- * <prefix>/share/ompl_manip/scripts. No source or build path is compiled in.
+ * The plot script is looked up in $OMPL_MANIP_SCRIPTS_DIR (if set), then in the scripts/ folder of
+ * the library's data directory (util::dataDirectory(): <prefix>/share/ompl_manip/scripts when
+ * installed, <build>/share/ompl_manip/scripts in the build tree, found from where the library was
+ * loaded). No source or build path is compiled in.
  */
 #ifndef OMPL_MANIP_CLI_EXTERNAL_TOOLS_
 #define OMPL_MANIP_CLI_EXTERNAL_TOOLS_
@@ -36,9 +33,6 @@ namespace ompl_manip
             stdout and stderr discarded, and waits for it. Its exit status (0 success), or -1 if it
             could not be started or did not exit normally (`error` then says why). */
         int runProgram(const std::vector<std::string> &argv, std::string *error = nullptr);
-
-        /** \brief The directory of the running executable (/proc/self/exe); empty if unknown. */
-        std::string programDirectory();
 
         /** \brief A script of the project (e.g. "plot_benchmark.py") in the directories listed in the
             file comment; empty if none has it. `searched` (if given) receives the directories tried. */

@@ -1,5 +1,7 @@
 #include "ompl_manip/tools/PlannerRegistry.h"
 
+#include "ompl_manip/util/InstallLayout.h"
+
 #include "ompl_manip/planners/Interruptible.h"
 #include "ompl_manip/tools/Plugin.h"
 
@@ -43,9 +45,6 @@ namespace ompl_manip
     {
         namespace
         {
-            // Its address lies in the running library file (dladdr finds the file from it).
-            const char libraryAnchor = 0;
-
             template <typename P>
             PlannerType omplPlanner(const char *name, const char *description)
             {
@@ -488,24 +487,26 @@ namespace ompl_manip
 
         std::string PlannerRegistry::libraryFile()
         {
-            Dl_info info{};
-            if (dladdr(&libraryAnchor, &info) == 0 || info.dli_fname == nullptr || info.dli_fname[0] == '\0')
-                throw PlannerRegistryError("planner registry: dladdr cannot find the file of the running ompl_manip library");
-            std::error_code ec;
-            const fs::path file = fs::canonical(info.dli_fname, ec);
-            if (ec)
-                throw PlannerRegistryError(std::string("planner registry: the running ompl_manip library file ") +
-                                           info.dli_fname + ": " + ec.message());
-            return file.string();
+            try
+            {
+                return util::libraryFile().string();
+            }
+            catch (const std::exception &e)
+            {
+                throw PlannerRegistryError(std::string("planner registry: ") + e.what());
+            }
         }
 
         std::string PlannerRegistry::defaultPluginDirectory()
         {
-            const fs::path file = libraryFile();
-            std::string stem = libraryStem(file.filename().string());
-            if (stem.empty())
-                stem = file.filename().string();
-            return (file.parent_path() / stem / "plugins").string();
+            try
+            {
+                return util::pluginDirectory().string();
+            }
+            catch (const std::exception &e)
+            {
+                throw PlannerRegistryError(std::string("planner registry: ") + e.what());
+            }
         }
 
         std::string PlannerRegistry::libraryName()

@@ -5,7 +5,7 @@
  * that (Device has no public mutator). Every frame a computation needs — gripper, handle and
  * contact frames of the documentation included — is added while building. The results of a
  * computation (joint placements, frame poses, Jacobians, centre of mass) go into a
- * DeviceData, one per thread or per solver: the "model and data" split of DESIGN.md. Every
+ * DeviceData, one per thread or per solver: the "model and data" split of docs/ARCHITECTURE.md. Every
  * const method of Device is thread safe.
  *
  * Kinematic conventions (consistent with ConfigurationSpace::integrate):

@@ -23,12 +23,10 @@
  *    OMPL_MANIP_PLUGIN_PATH (colon-separated, in order; empty entries ignored), each of which
  *    must exist (an error otherwise: the user asked for it); then the default directory of the
  *    running library copy, skipped if it does not exist (recorded as searched and absent, and
- *    said so in the unknown-name error): <directory of the loaded library file>/<library
- *    stem>/plugins, the library file being found at run time (dladdr on the library's own code,
- *    symbolic links resolved): /usr/lib/libompl_manip.so → /usr/lib/ompl_manip/plugins;
- *    <build>/libompl_manip_ndebug.so → <build>/ompl_manip_ndebug/plugins. The stem is the file
- *    name without its "lib" prefix and from its first ".so" on (the whole name if it is not
- *    of the form lib<stem>.so...). The build tree and the install
+ *    said so in the unknown-name error): util::pluginDirectory() (util/InstallLayout.h), found
+ *    from the loaded library file at run time: <prefix>/lib/libompl_manip.so →
+ *    <prefix>/lib/ompl_manip/plugins; <build>/lib/libompl_manip_ndebug.so →
+ *    <build>/lib/ompl_manip_ndebug/plugins. The build tree and the install
  *    have the same layout, so no source or build path is compiled in.
  *  - One library copy per process: the project builds two copies of the library (ompl_manip and,
  *    for the benchmarks, ompl_manip_ndebug, see CMakeLists.txt), each with its own default
@@ -200,7 +198,7 @@ namespace ompl_manip
             /** \brief OMPL_MANIP_PLUGIN_PATH's directories (required) then defaultPluginDirectory()
                 (not required). */
             static std::vector<PluginSearchDirectory> defaultSearchPath();
-            /** \brief <directory of the running library file>/<library stem>/plugins (see the top). */
+            /** \brief util::pluginDirectory(): the running library copy's plugin directory (see the top). */
             static std::string defaultPluginDirectory();
             /** \brief The running library file (canonical path), found with dladdr. */
             static std::string libraryFile();

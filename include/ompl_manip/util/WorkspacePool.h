@@ -1,7 +1,7 @@
 /* ompl_manip — a pool of per-call workspaces for objects whose interface is const.
  *
  * OMPL calls isValid(), project() and similar const methods, possibly from
- * several threads. DESIGN.md forbids mutable caches inside const objects; a
+ * several threads. docs/ARCHITECTURE.md forbids mutable caches inside const objects; a
  * pool hands each concurrent caller its own workspace instead (created on
  * first need, reused afterwards), so the hot path allocates nothing once
  * warm and two threads never share one.

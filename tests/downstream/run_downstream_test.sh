@@ -60,11 +60,18 @@ fi
 step "installed ompl-manip runs without LD_LIBRARY_PATH"
 "$PREFIX/bin/ompl-manip" --help >"$TMP/help.txt" 2>&1 || { cat "$TMP/help.txt"; fail "ompl-manip --help"; }
 
+step "installed ompl-manip finds the installed plugin (MRRT and ContinuousRRT)"
+"$PREFIX/bin/ompl-manip" planners >"$TMP/planners.txt" 2>&1 || { cat "$TMP/planners.txt"; fail "ompl-manip planners"; }
+grep -Eq "^MRRT +$PREFIX/lib/ompl_manip/plugins/libompl_manip_planners\.so" "$TMP/planners.txt" ||
+  { cat "$TMP/planners.txt"; fail "ompl-manip planners does not list MRRT from the prefix's plugin"; }
+grep -Eq "^ContinuousRRT +$PREFIX/lib/ompl_manip/plugins/" "$TMP/planners.txt" || fail "no ContinuousRRT from the prefix's plugin"
+grep -q "^RRTConnect " "$TMP/planners.txt" || fail "ompl-manip planners does not list OMPL's RRTConnect"
+
 step "installed ompl-manip benchmarks an installed scenario (models and plot script from the prefix)"
 (cd "$TMP" && "$PREFIX/bin/ompl-manip" benchmark "$PREFIX/share/ompl_manip/benchmarks/scenarios/ur5_ball_in_box.yaml" \
    --runs 1 --time 1 --output "$TMP/bench") >"$TMP/bench.txt" 2>&1 || { cat "$TMP/bench.txt"; fail "ompl-manip benchmark"; }
 [ -s "$TMP/bench/ur5_ball_in_box.log" ] || fail "ompl-manip benchmark wrote no log"
-python=python3  # the one the benchmark runner calls (src/tools/BenchmarkRunner.cpp)
+python=python3  # the one the program calls (src/cli/ExternalTools.cpp: /usr/bin/python3 first)
 [ -x /usr/bin/python3 ] && python=/usr/bin/python3
 if command -v ompl_benchmark_statistics >/dev/null 2>&1 && "$python" -c 'import matplotlib' >/dev/null 2>&1; then
   [ -s "$TMP/bench/ur5_ball_in_box.png" ] || { cat "$TMP/bench.txt"; fail "ompl-manip benchmark drew no plot (the installed script)"; }

@@ -103,7 +103,8 @@ ompl_manip_add_test(test_scenario_validation test_scenario_validation.cpp)
 ompl_manip_add_test(test_cli test_cli.cpp)
 # test_cli runs the built ompl-manip program on tests/data/tiny_ball.yaml.
 add_dependencies(test_cli ompl-manip)
-target_compile_definitions(test_cli PRIVATE OMPL_MANIP_CLI="$<TARGET_FILE:ompl-manip>")
+target_compile_definitions(test_cli PRIVATE OMPL_MANIP_CLI="$<TARGET_FILE:ompl-manip>"
+                           TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
 # test_ompl_interfaces: MRRT solutions through getSolutionPath, interpolate, check, PathSimplifier;
 # its determinism test runs ompl-manip twice.
 ompl_manip_add_test(test_ompl_interfaces test_ompl_interfaces.cpp)
@@ -179,6 +180,7 @@ target_link_libraries(test_planner_registry PRIVATE ompl_manip_demo_scenes)  # t
 set(test_plugin_targets test_plugin_good test_plugin_same_name_a test_plugin_same_name_b test_plugin_rrtconnect
     test_plugin_throwing test_plugin_no_entry test_plugin_wrong_abi test_plugin_wrong_version test_plugin_wrong_library)
 add_dependencies(test_planner_registry ompl_manip_planners ${test_plugin_targets})
+add_dependencies(test_cli test_plugin_good test_plugin_same_name_a test_plugin_same_name_b)  # ompl-manip planners --plugin-path
 target_compile_definitions(test_planner_registry PRIVATE
   TEST_PLUGIN_DIR="${test_plugins}"
   TEST_PLUGIN_GOOD="$<TARGET_FILE:test_plugin_good>"

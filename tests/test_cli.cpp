@@ -124,8 +124,9 @@ TEST_F(CliTest, HelpListsEveryVerbAndOption)
     {
         const Result r = run(args);
         EXPECT_EQ(r.status, 0) << args;
-        for (const char *word : {"plan", "benchmark", "graph", "SCENARIO", "--planner", "--time", "--seed", "--output",
-                                 "--runs", "--no-plots", "--guidance", "--help", "Scenario.h", "README"})
+        for (const char *word : {"plan", "benchmark", "graph", "planners", "SCENARIO", "--planner", "--time", "--seed",
+                                 "--output", "--runs", "--no-plots", "--guidance", "--plugin-path", "--help", "Scenario.h",
+                                 "README"})
             EXPECT_THAT(r.out, HasSubstr(word)) << args;
         for (const char *file : {"_path.json", ".log", ".db", ".png", ".json", ".dot"})
             EXPECT_THAT(r.out, HasSubstr(file)) << args;
@@ -133,7 +134,8 @@ TEST_F(CliTest, HelpListsEveryVerbAndOption)
     const std::map<std::string, std::vector<std::string>> verbOptions{
         {"plan", {"--planner", "--time", "--seed", "--output"}},
         {"benchmark", {"--runs", "--time", "--seed", "--output", "--no-plots"}},
-        {"graph", {"--guidance", "--output"}}};
+        {"graph", {"--guidance", "--output"}},
+        {"planners", {"--plugin-path", "OMPL_MANIP_PLUGIN_PATH"}}};
     for (const auto &verb : verbOptions)
         for (const std::string &args : {verb.first + " --help", "help " + verb.first})
         {
@@ -175,6 +177,58 @@ TEST_F(CliTest, UnknownVerbOrOptionExitsTwo)
         EXPECT_THAT(r.err, HasSubstr("ompl-manip: ")) << args;
         EXPECT_EQ(lines(r.err).size(), 1u) << args << "\n" << r.err;
     }
+}
+
+TEST_F(CliTest, OptionsAreWholeLongOptionsGivenOnce)
+{
+    // --name=value reads as --name value; an abbreviation, a repeated option and a value for a flag
+    // are errors (Boost.Program_options without guessing).
+    Result r = run("graph " + quote(tinyScenario) + " --guidance=none --output=eq");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir_ / "eq" / "tiny_ball_none.dot"));
+    for (const std::string &args : std::vector<std::string>{"plan " + quote(tinyScenario) + " --plan MRRT_waypoint",
+                                                            "plan " + quote(tinyScenario) + " --time 1 --time 2",
+                                                            "benchmark " + quote(tinyScenario) + " --no-plots=yes",
+                                                            "plan " + quote(tinyScenario) + " -t 1",
+                                                            "plan " + quote(tinyScenario) + " " + quote(tinyScenario)})
+    {
+        r = run(args);
+        EXPECT_EQ(r.status, 2) << args;
+        EXPECT_THAT(r.err, HasSubstr("ompl-manip: ")) << args;
+        EXPECT_EQ(lines(r.err).size(), 1u) << args << "\n" << r.err;
+    }
+}
+
+TEST_F(CliTest, PlannersListsTheRegistryWithParametersAndPlugins)
+{
+    Result r = run("planners");
+    ASSERT_EQ(r.status, 0) << r.err;
+    // OMPL's planners are built in; MRRT and ContinuousRRT come from the plugin next to the library.
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("(^|\n)RRTConnect +OMPL ")));
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("(^|\n)MRRT +/\\S*/ompl_manip/plugins/libompl_manip_planners\\.so ")))
+        << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("(^|\n)ContinuousRRT +/\\S*libompl_manip_planners\\.so ")));
+    // Parameters, indented under their planner: MRRT's range and projector.
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("\n  range +0 ")));
+    EXPECT_THAT(r.out, HasSubstr("\n  projector "));
+    EXPECT_THAT(r.out, HasSubstr("plugins loaded:"));
+
+    // More plugins from --plugin-path; a directory that does not exist is an error naming it.
+    r = run("planners --plugin-path " + quote(TEST_PLUGIN_DIR "/good"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("TestPlanner"));
+    r = run("planners --plugin-path " + quote((dir_ / "no_such_dir").string()));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr((dir_ / "no_such_dir").string()));
+    EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+    // Two plugins registering one name: an error naming the name and both files.
+    r = run("planners --plugin-path " + quote(TEST_PLUGIN_DIR "/same_name"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, AllOf(HasSubstr("SameName"), HasSubstr("same_name_a"), HasSubstr("same_name_b")));
+    // planners takes no scenario.
+    r = run("planners " + quote(tinyScenario));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_THAT(r.err, HasSubstr("takes no SCENARIO"));
 }
 
 TEST_F(CliTest, MissingScenarioFileExitsTwoNamingIt)

@@ -19,7 +19,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
-#include <dlfcn.h>
+#include <boost/dll/shared_library.hpp>
 #include <elf.h>
 
 #include <algorithm>
@@ -66,10 +66,16 @@ namespace ompl_manip
                 return "\"" + s + "\"";
             }
 
-            std::string dlerrorText()
+            /** Plugin libraries stay loaded until the process ends (planners, their allocators and the
+                control blocks of their shared pointers are plugin code): kept in a list that is never
+                destroyed, shared by every registry. */
+            boost::dll::shared_library &keepLoaded(boost::dll::shared_library library)
             {
-                const char *e = dlerror();
-                return e != nullptr ? e : "no error text from dlerror";
+                static std::mutex mutex;
+                static auto *const kept = new std::deque<boost::dll::shared_library>();  // never destroyed
+                std::lock_guard<std::mutex> lock(mutex);
+                kept->push_back(std::move(library));
+                return kept->back();
             }
 
             bool endsWith(const std::string &s, const std::string &suffix)
@@ -83,8 +89,8 @@ namespace ompl_manip
             }
 
             /** The DT_NEEDED entries of a 64-bit ELF shared library of this machine's byte order, read
-                from its section headers; empty if the file is not one (dlopen then says why) or has
-                no section headers. Read before dlopen: nothing of the file runs. */
+                from its section headers; empty if the file is not one (loading it then says why) or has
+                no section headers. Read before the file is loaded: nothing of it runs. */
             std::vector<std::string> neededLibraries(const std::string &file)
             {
                 std::error_code ec;
@@ -286,7 +292,7 @@ namespace ompl_manip
                 return false;
 
             // A plugin linked against another copy of the library would load that copy too: refused
-            // before dlopen (nothing of it runs). Its PluginInfo is checked again after loading.
+            // before it is loaded (nothing of it runs). Its PluginInfo is checked again after loading.
             for (const auto &needed : neededLibraries(path))
             {
                 const std::string stem = libraryStem(needed);
@@ -297,27 +303,26 @@ namespace ompl_manip
                                                "<library directory>/<copy>/plugins): not loaded");
             }
 
-            dlerror();
-            // RTLD_LOCAL: a plugin's symbols do not serve other plugins. Never dlclose'd (see the header).
-            void *handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-            if (handle == nullptr)
-                throw PlannerRegistryError(what + " cannot be loaded: " + dlerrorText());
+            // Boost.DLL, RTLD_LOCAL: a plugin's symbols do not serve other plugins. Kept loaded for the
+            // life of the process (keepLoaded, see the header), also if it turns out not to be a plugin.
+            boost::dll::shared_library *plugin = nullptr;
+            try
+            {
+                plugin = &keepLoaded(boost::dll::shared_library(
+                    boost::dll::fs::path(path), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local));
+            }
+            catch (const std::exception &e)
+            {
+                throw PlannerRegistryError(what + " cannot be loaded: " + e.what());
+            }
+            for (const char *symbol : {kPluginInfoSymbol, kPluginRegisterSymbol})
+                if (!plugin->has(symbol))
+                    throw PlannerRegistryError(what + " has no entry point " + symbol +
+                                               " (define the entry points with OMPL_MANIP_PLUGIN, ompl_manip/tools/Plugin.h)");
+            auto &pluginInfo = plugin->get<const PluginInfo *()>(kPluginInfoSymbol);
+            auto &pluginRegister = plugin->get<void(PluginRegistrar &)>(kPluginRegisterSymbol);
 
-            using InfoFunction = const PluginInfo *(*)();
-            using RegisterFunction = void (*)(PluginRegistrar &);
-            dlerror();
-            void *infoSymbol = dlsym(handle, kPluginInfoSymbol);
-            if (infoSymbol == nullptr)
-                throw PlannerRegistryError(what + " has no entry point " + kPluginInfoSymbol +
-                                           " (define the entry points with OMPL_MANIP_PLUGIN, ompl_manip/tools/Plugin.h): " +
-                                           dlerrorText());
-            void *registerSymbol = dlsym(handle, kPluginRegisterSymbol);
-            if (registerSymbol == nullptr)
-                throw PlannerRegistryError(what + " has no entry point " + kPluginRegisterSymbol +
-                                           " (define the entry points with OMPL_MANIP_PLUGIN, ompl_manip/tools/Plugin.h): " +
-                                           dlerrorText());
-
-            const PluginInfo *info = reinterpret_cast<InfoFunction>(infoSymbol)();
+            const PluginInfo *info = pluginInfo();
             if (info == nullptr)
                 throw PlannerRegistryError(what + ": " + kPluginInfoSymbol + " returned no information");
             if (info->abiVersion != OMPL_MANIP_PLUGIN_ABI_VERSION)
@@ -339,7 +344,7 @@ namespace ompl_manip
             PluginRegistrar registrar(path);
             try
             {
-                reinterpret_cast<RegisterFunction>(registerSymbol)(registrar);
+                pluginRegister(registrar);
             }
             catch (const std::exception &e)
             {

@@ -14,7 +14,8 @@
  * see PlannerRegistry.cpp). ompl_manip's own planners, MRRT and ContinuousRRT, come from the
  * plugin plugins/ompl_manip_planners.cpp.
  *
- * Plugins (tools/Plugin.h says how to write one) are shared libraries that register more types.
+ * Plugins (tools/Plugin.h says how to write one) are shared libraries, loaded with Boost.DLL
+ * (boost::dll::shared_library), that register more types.
  *
  *  - Plugin files: in a search directory, every entry whose name ends in ".so" and that is not a
  *    directory (symbolic links are followed), in the order of their file names; the directories
@@ -49,7 +50,7 @@
  * Errors are PlannerRegistryError, each naming the file and the name or symbol concerned:
  * unknown planner name (listing the known names and the plugin directories searched); a plugin
  * file that does not exist or fails to load (not a shared library, a missing dependency or
- * symbol: dlerror's text included); a plugin without an entry point (naming the missing symbol);
+ * symbol: the loader's text included); a plugin without an entry point (naming the missing symbol);
  * a plugin built for another plugin interface, another ompl_manip version or another library
  * copy; a plugin whose registration throws (its message included); a name registered twice; a
  * plugin directory asked for explicitly (loadPlugins, OMPL_MANIP_PLUGIN_PATH) that does not

@@ -912,8 +912,8 @@ TEST_F(ScenarioTest, EveryPlannerTypeRunsOnTheGraphSpace)
         EXPECT_NO_THROW(planner->setup());
 #ifdef __SANITIZE_ADDRESS__
         // Debian's OMPL 1.5 LazyPRM::solve leaks the states it clones (ompl/ompl#833, fixed upstream
-        // after 1.5): not ours, and LeakSanitizer would fail the suite.
-        if (type == "LazyPRM")
+        // after 1.5), and LazyPRMstar is a LazyPRM: not ours, and LeakSanitizer would fail the suite.
+        if (type == "LazyPRM" || type == "LazyPRMstar")
             continue;
 #endif
         ompl::base::PlannerStatus status;

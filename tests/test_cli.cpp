@@ -1,4 +1,4 @@
-/* Tests of the command-line program `ompl-manip` (src/tools/ompl_manip_main.cpp) and, through it,
+/* Tests of the command-line program `ompl-manip` (src/cli/main.cpp) and, through it,
  * of tools::BenchmarkRunner: the built binary is run on tests/data/tiny_ball.yaml, each test in a
  * fresh temporary directory. No assertion on time or on whether a planner succeeds. */
 #include <ompl_manip/tools/ScenarioPlanners.h>

@@ -351,7 +351,7 @@ namespace ompl_manip
                     return static_cast<long long>(x);
                 }
 
-                /** Same rule and message as loadScenarioSeed(). */
+                /** The seed: decimal digits, 1 to ScenarioLimits::maxSeed (parseSeed, the rule of --seed too). */
                 unsigned int seed(const YAML::Node &node) const
                 {
                     const std::optional<unsigned int> x = node.IsScalar() ? parseSeed(node.Scalar()) : std::nullopt;

@@ -10,8 +10,9 @@ For every *.urdf in demos/models (or the files given on the command line):
     (every edge used by exactly two triangles, in opposite directions) with outward normals
     (positive signed volume); prints the scaled bounding box;
   * robots (models with moving joints): approximate clearance between every pair of
-    links that are not directly joined (primitive shapes, surface sampling against signed
-    distance functions) at a few named configurations; a negative value = self-collision.
+    links that are not directly joined by a revolute joint (a prismatic joint's two links are
+    checked: a sliding link stays clear of its parent) (primitive shapes, surface sampling
+    against signed distance functions) at a few named configurations; a negative value = self-collision.
 Usage: python3 check_models.py [--random N] [file.urdf ...]   (exit code 0 = all passed)
 """
 import glob
@@ -40,6 +41,10 @@ NAMED_CONFIGS = {
     "planar3": {
         "zero": {},
         "folded": {"j2": PI / 2, "j3": PI / 2},
+    },
+    "cabinet": {
+        "closed": {},
+        "open": {"drawer_joint": 0.3},
     },
 }
 
@@ -414,9 +419,13 @@ def self_clearance(m, q):
     posed = {}
     for ln in m.link_order:
         posed[ln] = [(s, mat_mul(T[ln], s[1])) for s in link_shapes(m, ln)]
+    # Links joined by a joint touch at it, except along a prismatic joint: a sliding link (a
+    # drawer) must stay clear of its parent over the whole stroke, so that pair is checked too.
     adjacent = set()
     for jn in m.joint_order:
         j = m.joint(jn)
+        if j.get("type") == "prismatic":
+            continue
         adjacent.add(frozenset((j.find("parent").get("link"), j.find("child").get("link"))))
     cache, results = {}, []
     names = [l for l in m.link_order if posed[l]]
@@ -464,6 +473,9 @@ def check_file(path, n_random):
                 n_coll += 1
         for cname, q in configs.items():
             res = self_clearance(m, q)
+            if not res:
+                print("   self-clearance at %-8s: no pair of links to check" % cname)
+                continue
             d, la, lb = res[0]
             print("   self-clearance at %-8s: min %+.4f m (%s / %s) over %d non-adjacent pairs"
                   % (cname, d, la, lb, len(res)))

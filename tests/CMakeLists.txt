@@ -50,6 +50,7 @@ ompl_manip_add_test(test_lie_group test_lie_group.cpp)
 ompl_manip_add_test(test_configuration_space test_configuration_space.cpp)
 ompl_manip_add_test(test_device test_device.cpp)
 ompl_manip_add_test(test_collision test_collision.cpp)
+ompl_manip_add_test(test_dual_arm_model test_dual_arm_model.cpp)
 ompl_manip_add_test(test_state_space test_state_space.cpp)
 target_link_libraries(test_state_space PRIVATE ompl_manip_demo_scenes)
 

@@ -37,6 +37,14 @@ NAMED_CONFIGS = {
         "zero": {},
         "bent": {"joint_2": PI / 4, "joint_4": -PI / 2, "joint_6": PI / 4},
     },
+    "dual_arm": {
+        "zero": {},
+        # both grasp frames 5 cm above a 0.75 m table top at (0.6, +-0.25, 0.80), fingers down
+        # (see tests/test_dual_arm_model.cpp for the closed form)
+        "reach": {"left_s1": 0.8672, "left_e1": -1.2409, "left_w1": 1.0335,
+                  "right_s1": 0.8672, "right_e1": -1.2409, "right_w1": 1.0335},
+        "forward": {"left_s1": PI / 2, "right_s1": PI / 2},
+    },
     "planar3": {
         "zero": {},
         "folded": {"j2": PI / 2, "j3": PI / 2},

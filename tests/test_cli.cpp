@@ -5,6 +5,8 @@
 #include <ompl_manip/tools/ScenarioWorld.h>
 
 #include <gmock/gmock.h>
+#include "TestFiles.h"
+
 #include <gtest/gtest.h>
 
 #include <boost/property_tree/json_parser.hpp>
@@ -29,6 +31,9 @@
 #endif
 
 namespace fs = std::filesystem;
+using ompl_manip_tests::haveCommand;
+using ompl_manip_tests::lines;
+using ompl_manip_tests::readFile;
 using testing::AllOf;
 using testing::HasSubstr;
 
@@ -45,27 +50,8 @@ namespace
         return out + "'";
     }
 
-    std::string readFile(const fs::path &path)
-    {
-        std::ifstream in(path);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    }
 
-    std::vector<std::string> lines(const std::string &text)
-    {
-        std::vector<std::string> out;
-        std::istringstream in(text);
-        for (std::string line; std::getline(in, line);)
-            out.push_back(line);
-        return out;
-    }
 
-    bool haveCommand(const std::string &name)
-    {
-        return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;
-    }
 
     struct Result
     {

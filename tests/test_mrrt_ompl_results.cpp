@@ -26,6 +26,8 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
+#include "TestFiles.h"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -41,6 +43,9 @@
 using namespace ompl_manip;
 namespace ob = ompl::base;
 namespace fs = std::filesystem;
+using ompl_manip_tests::haveCommand;
+using ompl_manip_tests::lines;
+using ompl_manip_tests::readFile;
 
 namespace
 {
@@ -54,28 +59,8 @@ namespace
         return q + "'";
     }
 
-    bool haveCommand(const std::string &name)
-    {
-        return std::system(("command -v " + name + " > /dev/null 2>&1").c_str()) == 0;
-    }
 
-    std::string readFile(const fs::path &path)
-    {
-        std::ifstream in(path);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        return ss.str();
-    }
 
-    std::vector<std::string> lines(const std::string &text)
-    {
-        std::vector<std::string> out;
-        std::stringstream ss(text);
-        std::string line;
-        while (std::getline(ss, line))
-            out.push_back(line);
-        return out;
-    }
 
     std::vector<std::string> split(const std::string &line, char sep)
     {

@@ -108,6 +108,7 @@ set(OMPL_MANIP_SOURCES
   src/planners/MRRT.cpp
   src/graph/ConstraintGraph.cpp
   src/graph/GraphStateSpace.cpp
+  src/graph/GoalRegion.cpp
   src/spaces/ContinuousProjectedStateSpace.cpp
   src/affordance/Documentation.cpp
   src/affordance/DocumentationFrames.cpp

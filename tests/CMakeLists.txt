@@ -132,9 +132,17 @@ target_include_directories(ompl_manip_path_checker PUBLIC ${CMAKE_CURRENT_SOURCE
   PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(ompl_manip_path_checker PUBLIC Eigen3::Eigen
   PRIVATE fcl ${urdfdom_LIBRARIES} assimp::assimp tinyxml2::tinyxml2 yaml-cpp)
+# Test support: plan a scenario file with MRRT (tests/support/ScenarioPlanning.h) for the checker.
+add_library(ompl_manip_test_planning STATIC support/ScenarioPlanning.cpp)
+target_include_directories(ompl_manip_test_planning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(ompl_manip_test_planning PRIVATE OMPL_MANIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(ompl_manip_test_planning PUBLIC ompl_manip ompl_manip_path_checker GTest::gtest)
 # Plans the scenario files with MRRT on every guidance and checks the paths with the checker.
 ompl_manip_add_test(test_path_checker test_path_checker.cpp)
-target_link_libraries(test_path_checker PRIVATE ompl_manip_path_checker)
+target_link_libraries(test_path_checker PRIVATE ompl_manip_test_planning)
+# Goals given by object poses (graph/GoalRegion.h): sampling, validation, plans through OMPL.
+ompl_manip_add_test(test_goal_region test_goal_region.cpp)
+target_link_libraries(test_goal_region PRIVATE ompl_manip_test_planning)
 # util::InterruptScope, the projectors and spaces under it, planners::Interruptible
 ompl_manip_add_test(test_interrupt test_interrupt.cpp)
 # collision layer, bad input: malformed meshes, scales, primitive sizes, COLLADA node graphs

@@ -12,7 +12,7 @@
  *  - Mutations: a valid path corrupted in one way each must be reported, the unmodified one not.
  */
 #include "PathChecker.h"
-#include "PollBudget.h"
+#include "ScenarioPlanning.h"
 
 #include <ompl_manip/collision/CollisionChecker.h>
 #include <ompl_manip/planners/MRRT.h>
@@ -50,92 +50,21 @@ namespace
     const std::string kMainScenario = "ur5_ball_in_box.yaml";
     const std::string kPickAndPlace = "ur5_ball_pick_and_place.yaml";
 
-    std::string scenarioFile(const std::string &name)
-    {
-        return std::string(OMPL_MANIP_SOURCE_DIR) + "/benchmarks/scenarios/" + name;
-    }
-
-    /** Densification of the written path (configuration-space distance), and the per-solve budget:
-        two million polls of the termination condition (PollBudget.h; about 10-15 s of planning on
-        pick-and-place in Release on this project's 2-core machine, ten times that under
-        AddressSanitizer), so that which runs solve does not depend on the machine or its load. */
-    constexpr double kStep = 0.005;
+    using ompl_manip_tests::Planned;
+    using ompl_manip_tests::scenarioFile;
+    /** Densification of the written path, and the per-solve budget: two million polls of the
+        termination condition (PollBudget.h; about 10-15 s of planning on pick-and-place in Release on
+        this project's 2-core machine, ten times that under AddressSanitizer), so that which runs
+        solve does not depend on the machine or its load. */
+    constexpr double kStep = ompl_manip_tests::kPathStep;
     constexpr std::size_t kPollBudget = 2000000;
 
-    struct Planned
-    {
-        bool solved{false};
-        double seconds{0.0};
-        std::string json;                      // ManipulationPath::writeJson(kStep)
-        std::vector<pc::PathState> ompl;       // the solution PathGeometric, interpolate()d
-        std::size_t omplStatesBefore{0};
-        std::vector<Eigen::VectorXd> omplBefore;  // the solution's states before interpolate()
-        std::shared_ptr<const model::Device> device;
-        std::string summary;
-    };
-
-    /** One MRRT solve of a scenario file through the library API (as `ompl-manip plan` does). */
+    /** One MRRT solve of a scenario file (local targets, range 0.35; up to four seeds). */
     Planned plan(const std::string &scenario, affordance::Guidance guidance, unsigned int seed)
     {
-        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        ompl::RNG::setSeed(seed);
-        tools::ScenarioWorld world(tools::loadScenario(scenarioFile(scenario)));
-        const tools::ManipulationProblem problem = world.problem(guidance);
-        ompl::geometric::SimpleSetupPtr ss = tools::makeGraphSetup(problem);
-        tools::PlannerSpec spec;
-        spec.name = std::string("MRRT_") + affordance::guidanceName(guidance);
-        spec.type = "MRRT";
-        spec.graph = guidance;
-        spec.parameters = {{"local_targets", "1"}, {"range", "0.35"}};
-        ompl::base::PlannerPtr planner = tools::makePlanner(spec, ss->getSpaceInformation(), world.scenario().file);
-        ss->setPlanner(planner);
-        ss->setup();
-        Planned p;
-        auto mrrt = std::dynamic_pointer_cast<planners::MRRT>(planner);
-        // The planner's own seed (MRRT::setLocalSeed), so that a run does not depend on what ran before
-        // it in the process; a run that misses the limit (a planner-speed limit, not a path defect) is
-        // retried with the next seeds, up to four attempts.
-        const auto t0 = std::chrono::steady_clock::now();
-        for (unsigned int attempt = 0; attempt < 4 && !p.solved; ++attempt)
-        {
-            ss->clear();
-            if (mrrt)
-                mrrt->setLocalSeed(seed + 1000u * attempt);
-            const ompl::base::PlannerStatus status = ss->solve(ompl_manip_tests::pollBudget(kPollBudget));
-            p.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION && ss->haveExactSolutionPath();
-        }
-        p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (!p.solved || !mrrt || !mrrt->manipulationPath())
-            return p;
-        std::ostringstream json, summary;
-        mrrt->manipulationPath()->writeJson(json, kStep);
-        mrrt->manipulationPath()->printSummary(summary);
-        p.json = json.str();
-        p.summary = summary.str();
-
-        // The OMPL route: the solution as a PathGeometric, interpolated to about kStep per state.
-        auto solution = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(
-            ss->getProblemDefinition()->getSolutionPath());
-        if (!solution)
-            return p;
-        ompl::geometric::PathGeometric path(*solution);
-        p.omplStatesBefore = path.getStateCount();
-        const auto space = std::dynamic_pointer_cast<graph::GraphStateSpace>(ss->getStateSpace());
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-            p.omplBefore.push_back(space->configuration(path.getState(i)));
-        p.device = world.device();
-        path.interpolate(static_cast<unsigned int>(std::ceil(path.length() / kStep)) + path.getStateCount());
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        {
-            const ompl::base::State *s = path.getState(i);
-            pc::PathState ps;
-            ps.q = space->configuration(s);
-            const int g = s->as<graph::GraphStateSpace::StateType>()->graphState;
-            ps.state = g >= 0 ? space->graph().state(g).name : "free";
-            ps.transition = g >= 0 ? "" : "(no graph state)";
-            p.ompl.push_back(std::move(ps));
-        }
-        return p;
+        ompl_manip_tests::PlanOptions options;
+        options.pollBudget = kPollBudget;
+        return ompl_manip_tests::plan(scenarioFile(scenario), guidance, seed, options);
     }
 
     std::string describe(const pc::CheckReport &r)

@@ -168,6 +168,36 @@ namespace ompl_manip
             return it->second;
         }
 
+        std::string GraphFactory::stateName(const std::vector<std::pair<std::string, std::string>> &grasps) const
+        {
+            std::vector<const std::pair<std::string, std::string> *> byGripper(grippers_.size(), nullptr);
+            std::set<std::string> handles;
+            for (const auto &gh : grasps)
+            {
+                const auto g = std::find_if(grippers_.begin(), grippers_.end(),
+                                            [&](const GripperEntry &e) { return e.name == gh.first; });
+                if (g == grippers_.end())
+                    throw std::invalid_argument("GraphFactory: unknown gripper \"" + gh.first + "\"");
+                if (std::find(handleNames_.begin(), handleNames_.end(), gh.second) == handleNames_.end())
+                    throw std::invalid_argument("GraphFactory: unknown handle \"" + gh.second + "\"");
+                auto &slot = byGripper[static_cast<std::size_t>(g - grippers_.begin())];
+                if (slot)
+                    throw std::invalid_argument("GraphFactory: gripper \"" + gh.first + "\" holds two handles (\"" +
+                                                slot->second + "\" and \"" + gh.second + "\")");
+                if (!handles.insert(gh.second).second)
+                    throw std::invalid_argument("GraphFactory: handle \"" + gh.second + "\" is held by two grippers");
+                if (!allowed(gh.first, gh.second))
+                    throw std::invalid_argument("GraphFactory: the rules forbid the grasp \"" + gh.first + " > " +
+                                                gh.second + "\"");
+                slot = &gh;
+            }
+            std::string name;
+            for (const auto *gh : byGripper)
+                if (gh)
+                    name += (name.empty() ? "" : ", ") + gh->first + " > " + gh->second;
+            return name.empty() ? "free" : name;
+        }
+
         bool GraphFactory::placeable(const std::string &object) const
         {
             const int j = device_->findJoint(object + "/root_joint");

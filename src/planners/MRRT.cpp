@@ -1,5 +1,6 @@
 #include "ompl_manip/planners/MRRT.h"
 
+#include <ompl/base/goals/GoalLazySamples.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/tools/config/SelfConfig.h>
 #include <ompl/util/Exception.h>
@@ -37,6 +38,8 @@ namespace ompl_manip
                                         &MRRT::getCrossedFoliation, "0,1");
             Planner::declareParam<unsigned int>("connection_attempts", this, &MRRT::setConnectionAttempts,
                                                 &MRRT::getConnectionAttempts, "0:1:20");
+            Planner::declareParam<unsigned int>("goal_root_interval", this, &MRRT::setGoalRootInterval,
+                                                &MRRT::getGoalRootInterval, "0:10:100000");
             Planner::declareParam<std::string>("projector", this, &MRRT::setProjector, &MRRT::getProjector,
                                                "progressive,global,hermite,pointwise");
             Planner::declareParam<std::string>("transition_weights", this, &MRRT::setTransitionWeights,
@@ -740,8 +743,10 @@ namespace ompl_manip
                 return invalidGoals > 0 || !ptc ? ompl::base::PlannerStatus::INVALID_GOAL
                                                 : ompl::base::PlannerStatus::TIMEOUT;
             }
-            // Every goal of a finite set is a root.
-            while (pis_.haveMoreGoalStates() && pis_.getSampledGoalsCount() < goal->maxSampleCount() && !ptc)
+            // Every goal of a finite set is a root; a lazily sampled region's samples join one by one.
+            const bool lazyGoal = dynamic_cast<ompl::base::GoalLazySamples *>(goal) != nullptr;
+            std::uint64_t sinceGoalRoot = 0;
+            while (!lazyGoal && pis_.haveMoreGoalStates() && pis_.getSampledGoalsCount() < goal->maxSampleCount() && !ptc)
                 if (!pullGoal(ompl::base::plannerAlwaysTerminatingCondition()))
                     break;
 
@@ -755,6 +760,20 @@ namespace ompl_manip
             while (!solved && !ptc)
             {
                 ++progressIterations_;
+                // A goal region sampled lazily (GoalLazySamples) adds samples while we plan: the next one
+                // becomes a root (without waiting for it) once the iterations since the last root reach
+                // goalRootInterval_ times 2^(roots - 1), so that the roots' cost (every component is
+                // extended at every iteration) stays logarithmic in the iterations.
+                if (lazyGoal && pis_.haveMoreGoalStates() && !ptc &&
+                    sinceGoalRoot >= static_cast<std::uint64_t>(goalRootInterval_) << std::min<std::size_t>(goalCount() - 1, 40))
+                {
+                    sinceGoalRoot = 0;
+                    pullGoal(ompl::base::plannerAlwaysTerminatingCondition());
+                    solved = solutionFound();
+                    if (solved)
+                        break;
+                }
+                ++sinceGoalRoot;
                 sampler_->sampleUniform(query.state);
                 qrand = space_->configuration(query.state);
                 added.clear();

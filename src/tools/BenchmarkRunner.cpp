@@ -248,7 +248,16 @@ namespace ompl_manip
                     group.benchmark->addPlanner(planner);
                 }
                 group.setup->setup();
-                group.benchmark->setPreRunEvent([](const ompl::base::PlannerPtr &planner) { planner->clear(); });
+                // Every run starts alike: the planner cleared and, for a goal region, its samples forgotten
+                // and its sampling thread restarted on a seed of the run's own (from OMPL's sequence).
+                auto region = std::dynamic_pointer_cast<graph::GraphGoalRegion>(
+                    group.setup->getProblemDefinition()->getGoal());
+                auto seeds = std::make_shared<ompl::RNG>();
+                group.benchmark->setPreRunEvent([region, seeds](const ompl::base::PlannerPtr &planner) {
+                    planner->clear();
+                    if (region)
+                        region->restart(static_cast<std::uint_fast32_t>(seeds->uniformInt(1, 1 << 30)));
+                });
                 group.benchmark->setPostRunEvent(postRun);
 
                 // Experiment parameters (only the merged benchmark's reach the log).

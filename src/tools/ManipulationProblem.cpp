@@ -44,6 +44,12 @@ namespace ompl_manip
             space->configuration(start.get()) = problem.start;
             space->labelState(start.get());
             ss->setStartState(start);
+            if (!problem.goalRegions.empty())
+            {
+                ss->setGoal(std::make_shared<graph::GraphGoalRegion>(si, problem.goalRegions, problem.goals,
+                                                                     problem.goalRegionOptions));
+                return ss;
+            }
             auto goals = std::make_shared<ompl::base::GoalStates>(si);
             for (const auto &q : problem.goals)
             {

@@ -6,6 +6,7 @@
 #include "ScenarioMessages.h"
 
 #include "ompl_manip/collision/CollisionChecker.h"
+#include "ompl_manip/constraints/Functions.h"
 #include "ompl_manip/model/UrdfLoader.h"
 #include "ompl_manip/planners/MRRT.h"
 #include "ompl_manip/tools/ScenarioPlanners.h"
@@ -230,18 +231,185 @@ namespace ompl_manip
                 }
             }
 
-            // Start and goals.
+            // Start and goals, against the graph of the first planner's guidance, and collisions. A goal
+            // that leaves joints free is a region.
             start_ = configurationOf(s.start);
-            for (const auto &goal : s.goals)
-                goals_.push_back(configurationOf(goal));
-
-            // Against the graph of the first planner's guidance, and collisions.
             checkConfiguration(start_, s.start, false);
-            for (std::size_t k = 0; k < goals_.size(); ++k)
-                checkConfiguration(goals_[k], s.goals[k], true);
+            for (const auto &goal : s.goals)
+                if (leavesJointsFree(goal))
+                {
+                    goalRegions_.push_back(regionOf(goal));
+                    checkRegion(goalRegions_.back(), goal);
+                }
+                else
+                {
+                    goals_.push_back(configurationOf(goal));
+                    checkConfiguration(goals_.back(), goal, true);
+                }
         }
 
-        Eigen::VectorXd ScenarioWorld::configurationOf(const ConfigurationSpec &spec) const
+        bool ScenarioWorld::leavesJointsFree(const ConfigurationSpec &spec) const
+        {
+            for (const auto &joint : device_->joints())
+            {
+                if (joint.nq == 0 || spec.joints.count(joint.name))
+                    continue;
+                if (spec.objects.count(joint.model) && joint.name == joint.model + "/root_joint")
+                    continue;
+                return true;
+            }
+            return false;
+        }
+
+        graph::GoalRegionDefinition ScenarioWorld::regionOf(const ConfigurationSpec &spec) const
+        {
+            const WorldErrors error{scenario_};
+            graph::GoalRegionDefinition region;
+            region.name = spec.key;
+            region.reference = configurationOf(spec, &start_);  // the free joints keep the start's values
+            std::vector<std::pair<std::string, std::string>> grasps;
+            for (const auto &kv : spec.objects)
+                if (!kv.second.pose)
+                    grasps.push_back(splitGrasp(kv.second.grasp));
+            try
+            {
+                region.state = factory_->stateName(grasps);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw error(spec.key + ".objects", "the grasps name no state of the graph", std::nullopt, e.what());
+            }
+            // Locks: the joints the goal gives, the roots of the objects it places.
+            auto lock = [&](int j) {
+                const model::Joint &joint = device_->joints()[static_cast<std::size_t>(j)];
+                const std::size_t k = region.locks.add(std::make_shared<constraints::Constraint>(
+                    std::make_shared<constraints::LockedJoint>(joint.name + " | " + spec.key, device_, j)));
+                region.locks.setRightHandSide(k, region.reference.segment(joint.iq, joint.nq));
+                for (int i = 0; i < joint.nq; ++i)
+                    region.fixed.push_back(joint.iq + i);
+            };
+            for (const auto &kv : spec.joints)
+                lock(device_->findJoint(kv.first));
+            for (const auto &kv : spec.objects)
+                if (kv.second.pose)
+                    lock(device_->findJoint(kv.first + "/root_joint"));
+            return region;
+        }
+
+        void ScenarioWorld::checkRegion(const graph::GoalRegionDefinition &region, const ConfigurationSpec &spec)
+        {
+            const Scenario &s = scenario_;
+            const WorldErrors error{s};
+            const affordance::Guidance guidance =
+                s.planners.empty() ? affordance::Guidance::Waypoints : s.planners.front().graph;
+            const graph::ConstraintGraphPtr g = graph(guidance);
+            const auto &q = region.reference;
+            constraints::FunctionWorkspace ws;
+            ompl::RNG rng;
+            rng.setLocalSeed(s.seed);
+
+            // Every placed object on a contact surface (its pose is locked: nothing else can fix it).
+            for (const auto &kv : spec.objects)
+            {
+                if (!kv.second.pose || !factory_->placeable(kv.first))
+                    continue;
+                const affordance::PlacementConstraints pc = factory_->placementConstraints(kv.first, s.placementMargin);
+                Eigen::VectorXd e(pc.placement->size());
+                pc.placement->error(q, pc.placement->defaultRightHandSide(), ws, e, nullptr);
+                if (e.norm() > configurationTolerance)
+                    throw error(spec.key + ".objects." + kv.first, "pose \"" + poseText(*kv.second.pose) +
+                                                                      "\" is off every contact surface (placement error " +
+                                                                      number(e.norm()) + ")");
+            }
+
+            // Every object the goal moves within reach of an allowed grasp: a configuration within the
+            // joint limits that holds it at its goal pose (the other objects where the goal puts them).
+            for (const auto &kv : spec.objects)
+            {
+                if (!kv.second.pose)
+                    continue;
+                const int rj = device_->findJoint(kv.first + "/root_joint");
+                const model::Joint &root = device_->joints()[static_cast<std::size_t>(rj)];
+                if ((start_.segment(root.iq, root.nq) - q.segment(root.iq, root.nq)).norm() <= configurationTolerance)
+                    continue;  // not moved
+                std::vector<std::string> tried;
+                bool reached = false;
+                for (const auto &gripper : factory_->grippers())
+                {
+                    for (const auto &handle : factory_->handles())
+                    {
+                        if (handle.compare(0, kv.first.size() + 1, kv.first + "/") != 0 ||
+                            !factory_->allowed(gripper, handle))
+                            continue;
+                        graph::GoalRegionDefinition hold;
+                        hold.name = spec.key + ".objects." + kv.first;
+                        try
+                        {
+                            hold.state = factory_->stateName({{gripper, handle}});
+                        }
+                        catch (const std::invalid_argument &)
+                        {
+                            continue;
+                        }
+                        if (g->findState(hold.state) < 0)
+                            continue;
+                        tried.push_back(gripper + " > " + handle);
+                        hold.reference = q;
+                        hold.fixed = region.fixed;
+                        for (std::size_t i = 0; i < region.locks.size(); ++i)
+                        {
+                            const auto *lj = dynamic_cast<const constraints::LockedJoint *>(
+                                region.locks.constraint(i)->function().get());
+                            if (lj && lj->joint() == rj)
+                            {
+                                const std::size_t k = hold.locks.add(region.locks.constraint(i));
+                                hold.locks.setRightHandSide(k, region.locks.rightHandSide(i));
+                            }
+                        }
+                        graph::GoalRegionSampler sampler(g, hold);
+                        Eigen::VectorXd x(q.size());
+                        for (unsigned int a = 0; a < ScenarioLimits::reachAttempts && !reached; ++a)
+                            reached = sampler.attempt(rng, x);
+                        if (reached)
+                            break;
+                    }
+                    if (reached)
+                        break;
+                }
+                if (!reached)
+                    throw error(spec.key + ".objects." + kv.first,
+                                "pose \"" + poseText(*kv.second.pose) + "\" is out of reach of every allowed grasp",
+                                std::nullopt,
+                                tried.empty() ? "the rules allow no grasp of '" + kv.first + "'"
+                                              : "no configuration within the joint limits holds it in " +
+                                                    std::to_string(ScenarioLimits::reachAttempts) +
+                                                    " attempts for each of " + join(tried));
+            }
+
+            // A collision-free configuration of the region.
+            graph::GoalRegionSampler sampler(g, region);
+            collision::CollisionChecker checker(collision_);
+            collision::CollisionReport report, first;
+            Eigen::VectorXd x(q.size());
+            unsigned int projected = 0;
+            for (unsigned int a = 0; a < ScenarioLimits::goalSampleAttempts; ++a)
+            {
+                if (!sampler.attempt(rng, x))
+                    continue;
+                if (checker.isValid(x, &report))
+                    return;
+                if (projected++ == 0)
+                    first = report;
+            }
+            throw error(spec.key, "no configuration of the goal (state \"" + region.state + "\", the free joints drawn) found in " +
+                                      std::to_string(ScenarioLimits::goalSampleAttempts) + " attempts",
+                        std::nullopt,
+                        projected == 0 ? "no attempt reached the goal's constraints"
+                                       : std::to_string(projected) + " reached them, all in collision (first: \"" +
+                                             first.firstLink + "\" and \"" + first.secondLink + "\")");
+        }
+
+        Eigen::VectorXd ScenarioWorld::configurationOf(const ConfigurationSpec &spec, const Eigen::VectorXd *base) const
         {
             const Scenario &s = scenario_;
             const WorldErrors error{s};
@@ -275,6 +443,17 @@ namespace ompl_manip
                 }
             }
             Eigen::VectorXd q = device_->configuration(spec.joints);
+            if (base)
+            {
+                // The base's values, but for the joints listed (one coordinate each, checked above).
+                const Eigen::VectorXd given = q;
+                q = *base;
+                for (const auto &kv : spec.joints)
+                {
+                    const model::Joint &joint = device_->joints()[static_cast<std::size_t>(device_->findJoint(kv.first))];
+                    q.segment(joint.iq, joint.nq) = given.segment(joint.iq, joint.nq);
+                }
+            }
 
             // Objects with a pose first, then grasps (which may depend on them).
             for (int pass = 0; pass < 2; ++pass)
@@ -494,6 +673,7 @@ namespace ompl_manip
             p.graph = graph(guidance);
             p.start = start_;
             p.goals = goals_;
+            p.goalRegions = goalRegions_;
             p.collisionStep = scenario_.collisionStep;
             p.projectorSettings.maxPointsPerUnitLength = scenario_.maxPointsPerUnitLength;
             return p;

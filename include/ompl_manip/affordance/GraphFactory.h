@@ -117,6 +117,11 @@ namespace ompl_manip
             GraspConstraints graspConstraints(const std::string &gripper, const std::string &handle) const;
             /** \brief The placement constraints of a placeable object, null pointers if it is not placeable. */
             PlacementConstraints placementConstraints(const std::string &object, double margin) const;
+            /** \brief The name build() gives the state of a set of grasps (gripper, handle): the pairs
+                "g > h" in the order of grippers(), joined by ", "; "free" for none. Throws
+                std::invalid_argument naming the value on an unknown gripper or handle, a gripper or a
+                handle used twice, or a pair the rules forbid (no graph has that state). */
+            std::string stateName(const std::vector<std::pair<std::string, std::string>> &grasps) const;
             /** \brief Whether the object has a floating or planar root joint. */
             bool placeable(const std::string &object) const;
             /** \brief Documentation of a model (throws std::invalid_argument if none was added). */

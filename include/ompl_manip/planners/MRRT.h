@@ -175,6 +175,21 @@ namespace ompl_manip
             {
                 return connectionAttempts_;
             }
+            /** \brief With a goal sampled lazily (ompl::base::GoalLazySamples, e.g. graph::GraphGoalRegion):
+                the first sample is a root at once; each further sample becomes a root once the
+                iterations since the last one reach this interval times 2^(goal roots - 1) (every
+                component is extended at every iteration, so each root costs). 0: every sample at once.
+                Default 200 (measured on a pick and place whose goal gives the ball's pose only: all
+                eight samples at once made the median solve time ~8x that of the same problem with one
+                goal configuration). */
+            void setGoalRootInterval(unsigned int iterations)
+            {
+                goalRootInterval_ = iterations;
+            }
+            unsigned int getGoalRootInterval() const
+            {
+                return goalRootInterval_;
+            }
             /** \brief The path projector: "progressive", "global", "hermite", "pointwise". */
             void setProjector(const std::string &name);
             std::string getProjector() const;
@@ -284,6 +299,7 @@ namespace ompl_manip
             bool localTargets_{false};
             bool crossedFoliation_{true};
             unsigned int connectionAttempts_{1};
+            unsigned int goalRootInterval_{200};
             projection::ProjectorType projector_{projection::ProjectorType::Progressive};
             std::string weightSpec_;
             std::vector<double> weights_;

@@ -7,6 +7,7 @@
 #define OMPL_MANIP_TOOLS_MANIPULATION_PROBLEM_
 
 #include "ompl_manip/collision/CollisionScene.h"
+#include "ompl_manip/graph/GoalRegion.h"
 #include "ompl_manip/graph/GraphStateSpace.h"
 #include "ompl_manip/model/Device.h"
 
@@ -27,6 +28,10 @@ namespace ompl_manip
             graph::ConstraintGraphPtr graph;
             Eigen::VectorXd start;
             std::vector<Eigen::VectorXd> goals;
+            /** \brief Goal regions (graph/GoalRegion.h): goals given by object poses (and some joints), the
+                robot's other joints free. With any, the goal is a GraphGoalRegion holding them and `goals`. */
+            std::vector<graph::GoalRegionDefinition> goalRegions;
+            graph::GoalRegionOptions goalRegionOptions;
             /** \brief Configuration-space distance between two collision checks along a motion (OMPL's
                 resolution is this over the space's maximum extent: validityResolution()). 0.02 moves
                 the UR5-like arm's gripper by at most about 1.6 cm. */
@@ -39,7 +44,9 @@ namespace ompl_manip
         double validityResolution(const ManipulationProblem &problem, const ompl::base::StateSpace &space);
 
         /** \brief A SimpleSetup on a GraphStateSpace over the problem's graph: collision validity
-            checker, the problem's resolution, GraphMotionValidator, start and goal states (GoalStates). */
+            checker, the problem's resolution, GraphMotionValidator, the start state and the goal: GoalStates
+            of `goals`, or a GraphGoalRegion if the problem has goal regions (its sampling thread seeded from
+            OMPL's global sequence; GraphGoalRegion::restart reseeds it). */
         ompl::geometric::SimpleSetupPtr makeGraphSetup(const ManipulationProblem &problem,
                                                        projection::ProjectorType projector = projection::ProjectorType::Progressive);
     }  // namespace tools

@@ -24,7 +24,7 @@
  *     joints: {ur5/shoulder_pan_joint: 0.0, ...}   # by device joint name; others neutral
  *     objects:                             # an object's root pose, or the pose a grasp gives it
  *       ball: {xyz: [0.3, 0, 0.792], rpy: [0, 0, 0]}
- *   goal:                                  # one configuration, or a list of them
+ *   goal:                                  # one configuration or region, or a list of them
  *     joints: {...}
  *     objects:
  *       ball: {grasp: "ur5/gripper > ball/handle"}     # the pose that puts the handle in the gripper
@@ -44,7 +44,20 @@
  * the pose must then lie in the joint frame's z = 0 plane, turned about its z axis only. A grasp
  * "g > h" gives the object the root pose at which the handle frame h coincides with the gripper
  * frame g at the configuration of the other joints (robot joints, and objects that have a pose);
- * the handle must belong to the object. Objects not listed keep the neutral root coordinates.
+ * the handle must belong to the object. Objects not listed keep the neutral root coordinates (in
+ * the start and in a goal that is one configuration).
+ *
+ * Goals by object poses. A goal that fixes every joint — each joint with coordinates listed in
+ * `joints`, or the root of an object listed in `objects` — is one configuration. A goal that
+ * leaves a joint free (the usual case: objects only, "these objects there") is a region
+ * (graph/GoalRegion.h): the configurations of the graph state of its grasps ("free" if none) with
+ * the listed joints and the listed objects' roots at their values, the other joints free. Its
+ * samples are drawn lazily while the planner runs (GraphGoalRegion, an OMPL GoalLazySamples);
+ * the first one projects the start's values of the free joints (so the robot often ends where it
+ * started). ScenarioWorld refuses a region (the key named) whose placed object is off every
+ * contact surface, whose moved object (goal pose != start pose) no allowed grasp holds within the
+ * joint limits in ScenarioLimits::reachAttempts attempts per grasp, or of which no collision-free
+ * configuration is found in ScenarioLimits::goalSampleAttempts attempts.
  *
  * Three steps, three units (tools/):
  *   - loadScenario() (the reader) checks the syntax (types, required keys, unknown or duplicate
@@ -125,6 +138,10 @@ namespace ompl_manip
             static constexpr unsigned long maxSeed = 4294967295ul;
             static constexpr std::size_t maxPatternLength = 1000;
             static constexpr int maxPatternNesting = 32;
+            /** \brief A goal region's check: attempts to draw a collision-free configuration of it. */
+            static constexpr unsigned int goalSampleAttempts = 2000;
+            /** \brief Attempts per allowed grasp to hold a moved object at its goal pose. */
+            static constexpr unsigned int reachAttempts = 200;
         };
 
         /** \brief A seed as the scenario's `seed` and `--seed` take it: decimal digits only, no sign,

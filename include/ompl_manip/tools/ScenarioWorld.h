@@ -50,9 +50,15 @@ namespace ompl_manip
             {
                 return start_;
             }
+            /** \brief The goals that fix every joint (configurations). */
             const std::vector<Eigen::VectorXd> &goals() const
             {
                 return goals_;
+            }
+            /** \brief The goals that leave some joint free (regions: tools/Scenario.h, graph/GoalRegion.h). */
+            const std::vector<graph::GoalRegionDefinition> &goalRegions() const
+            {
+                return goalRegions_;
             }
             /** \brief The graph of one guidance, built on first use and cached; throws ScenarioError if the
                 factory rejects the world. */
@@ -61,10 +67,15 @@ namespace ompl_manip
             ManipulationProblem problem(affordance::Guidance guidance);
 
         private:
-            Eigen::VectorXd configurationOf(const ConfigurationSpec &spec) const;
+            /** \brief The spec's configuration: its joints and object poses over `base` (neutral if null). */
+            Eigen::VectorXd configurationOf(const ConfigurationSpec &spec, const Eigen::VectorXd *base = nullptr) const;
             void setRootPose(Eigen::VectorXd &q, const ModelSpec &model, const model::Transform &pose,
                              const std::string &key) const;
             void checkConfiguration(const Eigen::VectorXd &q, const ConfigurationSpec &spec, bool isGoal);
+            /** \brief Whether the spec leaves a joint free (not listed, and not the root of a listed object). */
+            bool leavesJointsFree(const ConfigurationSpec &spec) const;
+            graph::GoalRegionDefinition regionOf(const ConfigurationSpec &spec) const;
+            void checkRegion(const graph::GoalRegionDefinition &region, const ConfigurationSpec &spec);
 
             Scenario scenario_;
             model::DeviceConstPtr device_;
@@ -72,6 +83,7 @@ namespace ompl_manip
             std::shared_ptr<affordance::GraphFactory> factory_;
             Eigen::VectorXd start_;
             std::vector<Eigen::VectorXd> goals_;
+            std::vector<graph::GoalRegionDefinition> goalRegions_;
             std::map<affordance::Guidance, graph::ConstraintGraphPtr> graphs_;
         };
 

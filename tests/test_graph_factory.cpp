@@ -188,16 +188,27 @@ TEST(GraphFactory, NoGuidanceGraphHasTheBareStatesAndTransitions)
     // Created by increasing number of grasps, registered so that the grasp state comes first.
     EXPECT_EQ(order, (std::vector<std::string>{"free", G}));
     EXPECT_EQ(stateNames(*g), (std::vector<std::string>{G, "free"}));
-    EXPECT_EQ(transitionNames(*g),
-              (std::set<std::string>{"loop | free", "loop | " + G, G, R, G + " (cf)", R + " (cf)"}));
+    EXPECT_EQ(transitionNames(*g), (std::set<std::string>{"loop | free", "loop | " + G, G, R, G + " (cf)", R + " (cf)",
+                                                          "foliation | grasp " + G + " | " + G, "foliation | placement box | free"}));
     EXPECT_EQ(stateOfTransition(*g, G), "free");
     EXPECT_EQ(stateOfTransition(*g, R), G);
     EXPECT_EQ(g->state(g->findState("free")).constraints.size(), 1u);  // placement of the box
     EXPECT_EQ(names(g->state(g->findState(G)).constraints), (std::vector<std::string>{G}));
     EXPECT_EQ(names(transition(*g, "loop | free").parametrization), (std::vector<std::string>{"box | placement param"}));
     EXPECT_EQ(names(transition(*g, "loop | " + G).parametrization), (std::vector<std::string>{G + " | param"}));
-    EXPECT_EQ(transition(*g, G + " (cf)").crossing, g->findTransition("loop | " + G));
-    EXPECT_EQ(transition(*g, R + " (cf)").crossing, g->findTransition("loop | free"));
+    // Each copy crosses its own pair's foliation: the grasp's parametrization over the grasp state, the
+    // box's placement over free; foliations admit no motion (no state lists them as outgoing).
+    EXPECT_EQ(transition(*g, G + " (cf)").crossing, g->findTransition("foliation | grasp " + G + " | " + G));
+    EXPECT_EQ(transition(*g, R + " (cf)").crossing, g->findTransition("foliation | placement box | free"));
+    EXPECT_EQ(names(transition(*g, "foliation | grasp " + G + " | " + G).parametrization), (std::vector<std::string>{G + " | param"}));
+    EXPECT_EQ(names(transition(*g, "foliation | placement box | free").parametrization), (std::vector<std::string>{"box | placement param"}));
+    for (const char *name : {"foliation | placement box | free"})
+    {
+        const auto &f = transition(*g, name);
+        EXPECT_TRUE(f.foliation && f.internal);
+        const auto &out = g->state(f.state).outgoing;
+        EXPECT_EQ(std::count(out.begin(), out.end(), g->findTransition(name)), 0);
+    }
     // Without crossed foliation only the four plain transitions remain.
     EXPECT_EQ(w.build(Guidance::None, false)->transitionCount(), 4u);
 }
@@ -212,10 +223,10 @@ TEST(GraphFactory, StatesGuidanceHasTheWaypointStatesOfTable41AsPlainStates)
         EXPECT_FALSE(g->state(static_cast<int>(i)).waypoint);
     const std::set<std::string> expected = {"loop | free", "loop | " + G,  G + " | 01", G + " | 12", G + " | 23",
                                             G + " | 34",   R + " | 43",    R + " | 32", R + " | 21", R + " | 10",
-                                            G + " | 01 (cf)", R + " | 43 (cf)"};
+                                            G + " | 01 (cf)", R + " | 43 (cf)", "foliation | grasp " + G + " | " + G, "foliation | placement box | free"};
     EXPECT_EQ(transitionNames(*g), expected);
     for (std::size_t i = 0; i < g->transitionCount(); ++i)
-        EXPECT_FALSE(g->transition(static_cast<int>(i)).internal);
+        EXPECT_EQ(g->transition(static_cast<int>(i)).internal, g->transition(static_cast<int>(i)).foliation);
     // Table 4.1: validation constraints of the way-point states.
     EXPECT_EQ(names(g->state(g->findState(G + " | pregrasp")).constraints),
               (std::vector<std::string>{"box | placement", G + " | pregrasp"}));
@@ -252,7 +263,7 @@ TEST(GraphFactory, WaypointGuidanceChainsTheStepsInFourWaypointTransitions)
         if (g->state(static_cast<int>(i)).waypoint)
             waypointStates.insert(g->state(static_cast<int>(i)).name);
     EXPECT_EQ(waypointStates, (std::set<std::string>{G + " | pregrasp", G + " | intersec", G + " | preplace"}));
-    EXPECT_EQ(g->transitionCount(), 16u);  // 2 loops, 8 steps, 2 crossed-foliation steps, 4 way-point transitions
+    EXPECT_EQ(g->transitionCount(), 18u);  // 2 loops, 8 steps, 2 crossed-foliation steps, 4 way-point transitions, 2 foliations
     std::set<std::string> choosable;
     for (std::size_t i = 0; i < g->transitionCount(); ++i)
         if (!g->transition(static_cast<int>(i)).internal)
@@ -268,8 +279,8 @@ TEST(GraphFactory, WaypointGuidanceChainsTheStepsInFourWaypointTransitions)
     EXPECT_EQ(chainNames(R), (std::vector<std::string>{R + " | 43", R + " | 32", R + " | 21", R + " | 10"}));
     EXPECT_EQ(chainNames(G + " (cf)"), (std::vector<std::string>{G + " | 01 (cf)", G + " | 12", G + " | 23", G + " | 34"}));
     EXPECT_EQ(chainNames(R + " (cf)"), (std::vector<std::string>{R + " | 43 (cf)", R + " | 32", R + " | 21", R + " | 10"}));
-    EXPECT_EQ(transition(*g, G + " | 01 (cf)").crossing, g->findTransition("loop | " + G));
-    EXPECT_EQ(transition(*g, R + " | 43 (cf)").crossing, g->findTransition("loop | free"));
+    EXPECT_EQ(transition(*g, G + " | 01 (cf)").crossing, g->findTransition("foliation | grasp " + G + " | " + G));
+    EXPECT_EQ(transition(*g, R + " | 43 (cf)").crossing, g->findTransition("foliation | placement box | free"));
     EXPECT_EQ(g->state(transition(*g, G).origin).name, "free");
     EXPECT_EQ(g->state(transition(*g, G).destination).name, G);
 }
@@ -279,7 +290,7 @@ TEST(GraphFactory, FixedHandleHasNoGraspFoliationToCross)
     World w({handle("handle", affordance::HandleType::Fixed)});
     auto g = w.build(Guidance::None);
     // The grasp state has no parametrization: only the release crosses (the placement foliation).
-    EXPECT_EQ(transitionNames(*g), (std::set<std::string>{"loop | free", "loop | " + G, G, R, R + " (cf)"}));
+    EXPECT_EQ(transitionNames(*g), (std::set<std::string>{"loop | free", "loop | " + G, G, R, R + " (cf)", "foliation | placement box | free"}));
     EXPECT_TRUE(transition(*g, "loop | " + G).parametrization.empty());
 }
 
@@ -369,11 +380,20 @@ TEST(GraphFactory, ArticulatedObjectIsAlwaysPlaced)
     EXPECT_TRUE(gr->state(gr->findState("free")).constraints.empty());  // the drawer is always "placed"
     EXPECT_EQ(names(transition(*gr, "loop | free").parametrization),
               (std::vector<std::string>{"drawer/slide_joint | locked"}));
-    // Grasp fixed: nothing to cross into; release crosses the drawer's positions.
-    EXPECT_EQ(transitionNames(*gr),
-              (std::set<std::string>{"loop | free", "loop | " + K, K + " | 01", K + " | 12", KR + " | 21", KR + " | 10",
-                                     KR + " | 21 (cf)", K, KR, KR + " (cf)"}));
+    // Grasp fixed: nothing to cross into. The release's first step (| 21) moves in free, whose leaf
+    // already holds the drawer's joint: crossing the drawer's positions could only meet its own leaf,
+    // so the way-point graph has no crossed-foliation copy at all.
+    EXPECT_EQ(transitionNames(*gr), (std::set<std::string>{"loop | free", "loop | " + K, K + " | 01", K + " | 12",
+                                                           KR + " | 21", KR + " | 10", K, KR}));
     EXPECT_EQ(stateOfTransition(*gr, K + " | 12"), "free");  // the drawer stays still while grasping
+    // Without guidance the release moves in the grasp state (the drawer held, its joint free): it
+    // crosses the drawer's positions over free.
+    o.guidance = Guidance::None;
+    auto bare = factory.build(o);
+    EXPECT_EQ(transitionNames(*bare), (std::set<std::string>{"loop | free", "loop | " + K, K, KR, KR + " (cf)",
+                                                             "foliation | placement drawer | free"}));
+    EXPECT_EQ(names(transition(*bare, "foliation | placement drawer | free").parametrization),
+              (std::vector<std::string>{"drawer/slide_joint | locked"}));
 }
 
 TEST(GraphFactory, InconsistentDocumentationIsRejected)

@@ -189,6 +189,8 @@ protected:
                                    "mrrt_collisions",    "mrrt_extension_successes", "mrrt_connections"};
         for (const auto &stem : stems_)
         {
+            if (stem.empty())
+                continue;
             for (const char *k : kCounters)
                 c.push_back(std::string("mrrt_") + k + "_" + stem);
             c.push_back("mrrt_extension_time_" + stem);
@@ -266,6 +268,8 @@ TEST_F(MrrtBenchmark, RunsTableHasMrrtColumnsMatchingThePlannersCounters)
         for (std::size_t t = 0; t < stems_.size(); ++t)
             for (const char *k : kCounters)
             {
+                if (stems_[t].empty())
+                    continue;
                 const long long v = value(std::string("mrrt_") + k + "_" + stems_[t]);
                 EXPECT_EQ(v, static_cast<long long>(counter(r.statistics[t], k))) << k << " of " << g.transition(int(t)).name;
                 totals[k] += v;
@@ -341,6 +345,31 @@ TEST(MrrtOmplResults, TransitionPropertyStemsAreColumnSafeUniqueAndDeterministic
     const int cf = p.graph->findTransition("approach (cf)");
     ASSERT_GE(cf, 0);
     EXPECT_EQ(stems[static_cast<std::size_t>(cf)], "approach__cf_");
+}
+
+TEST(MrrtOmplResults, LargeGraphsReportPerKindColumns)
+{
+    auto cs = std::make_shared<model::ConfigurationSpace>();
+    cs->addRealVector("q", Eigen::VectorXd::Constant(2, -1.0), Eigen::VectorXd::Constant(2, 1.0));
+    graph::ConstraintGraph g(cs);
+    const int a = g.addState("a"), b = g.addState("b");
+    for (std::size_t i = 0; i < planners::MRRT::maxTransitionColumns; ++i)
+        g.addTransition("t" + std::to_string(i), a, a, a);
+    g.addTransition("to b", a, b, a);
+    g.addTransition("back", b, a, b);
+    auto stems = planners::MRRT::transitionPropertyStems(g);
+    ASSERT_EQ(stems.size(), planners::MRRT::maxTransitionColumns + 2);
+    EXPECT_EQ(stems[0], "kind_loop");
+    EXPECT_EQ(stems.back(), "kind_change");
+    // At the limit, each transition has its own.
+    graph::ConstraintGraph small(cs);
+    const int s = small.addState("s");
+    small.addTransition("kind_loop", s, s, s);  // a transition may not take a kind's stem
+    for (std::size_t i = 1; i < planners::MRRT::maxTransitionColumns; ++i)
+        small.addTransition("t" + std::to_string(i), s, s, s);
+    stems = planners::MRRT::transitionPropertyStems(small);
+    EXPECT_EQ(stems[0], "kind_loop_0");
+    EXPECT_EQ(stems[1], "t1");
 }
 
 namespace

@@ -389,7 +389,7 @@ namespace ompl_manip
             }
 
             // Transitions (Alg. 4.3, 4.4), collected by name and added once the states are.
-            std::vector<TransitionInfo> transitions;
+            std::vector<TransitionInfo> transitions, foliations;
             std::vector<std::pair<std::string, std::pair<std::string, std::string>>> crossed;  // name, (base, crossing)
             std::vector<std::pair<std::string, std::vector<std::string>>> waypoints;             // name, chain
             std::vector<StateInfo> waypointStates;
@@ -415,34 +415,56 @@ namespace ompl_manip
                     const std::string context = s0.grasps ? " : " + s0.name : "";
                     const std::string forward = pair + context, backward = release + context;
                     const double w = options.transitionWeight;
-                    const bool crossS1 = options.crossedFoliation && !s1.parametrization.empty();
-                    const bool crossS0 = options.crossedFoliation && !s0.parametrization.empty();
-
-                    if (options.guidance == Guidance::None)
-                    {
-                        transitions.push_back({forward, s0.name, s1.name, s0.name, s0.parametrization, w});
-                        transitions.push_back({backward, s1.name, s0.name, s1.name, s1.parametrization, w});
-                        if (crossS1)
-                            crossed.push_back({forward + " (cf)", {forward, loopName(s1)}});
-                        if (crossS0)
-                            crossed.push_back({backward + " (cf)", {backward, loopName(s0)}});
-                        continue;
-                    }
-
-                    // Way-point states of Table 4.1 and transitions of Table 4.2.
                     const GraspConstraints &gc = grasp.at({g, h});
                     const ObjectInfo &object = objectInfo.at(handles_[h].model);
                     bool heldBefore = false;
                     for (std::size_t g2 = 0; g2 < nG; ++g2)
                         heldBefore = heldBefore || (s0.handleOf[g2] >= 0 &&
                                                     handles_[static_cast<std::size_t>(s0.handleOf[g2])].model == object.name);
-                    const bool placementSteps = object.placeable && !heldBefore;
-                    const ConstraintList place = heldBefore ? ConstraintList{} : object.validation();
                     const ConstraintList placeParam = heldBefore ? ConstraintList{} : object.parametrization();
-                    const ConstraintList subValidation = without(s0.validation, place);
-                    const ConstraintList subParam = without(s0.parametrization, placeParam);
                     const ConstraintList graspParam =
                         gc.parametrization ? ConstraintList{gc.parametrization} : ConstraintList{};
+                    // Crossed foliations (Sec. 3.2.3) of this pair only: a grasp crosses the foliation of
+                    // how h sits in g (graspParam, over S1), a release that of where the object rests
+                    // (placeParam, over S0) — not the whole loop of S1 or S0, whose leaf also fixes
+                    // every other object: with several objects, a component could then only meet a
+                    // leaf on which all of them already are where the other component has them. A
+                    // copy is made only where that foliation is not trivial and the first step's own
+                    // leaf does not already fix it (then the crossing could only meet its own leaf).
+                    const std::string graspFoliation = "foliation | grasp " + pair + " | " + s1.name;
+                    const std::string placeFoliation = "foliation | placement " + object.name + " | " + s0.name;
+                    auto crossing = [&](const ConstraintList &cross, const ConstraintList &own) {
+                        return options.crossedFoliation && !cross.empty() && !without(cross, own).empty();
+                    };
+                    auto addFoliation = [&](const std::string &name, const std::string &state, const ConstraintList &p) {
+                        for (const auto &f : foliations)
+                            if (f.name == name)
+                                return;
+                        foliations.push_back({name, state, state, state, p, 0.0});
+                    };
+
+                    if (options.guidance == Guidance::None)
+                    {
+                        transitions.push_back({forward, s0.name, s1.name, s0.name, s0.parametrization, w});
+                        transitions.push_back({backward, s1.name, s0.name, s1.name, s1.parametrization, w});
+                        if (crossing(graspParam, s0.parametrization))
+                        {
+                            addFoliation(graspFoliation, s1.name, graspParam);
+                            crossed.push_back({forward + " (cf)", {forward, graspFoliation}});
+                        }
+                        if (crossing(placeParam, s1.parametrization))
+                        {
+                            addFoliation(placeFoliation, s0.name, placeParam);
+                            crossed.push_back({backward + " (cf)", {backward, placeFoliation}});
+                        }
+                        continue;
+                    }
+
+                    // Way-point states of Table 4.1 and transitions of Table 4.2.
+                    const bool placementSteps = object.placeable && !heldBefore;
+                    const ConstraintList place = heldBefore ? ConstraintList{} : object.validation();
+                    const ConstraintList subValidation = without(s0.validation, place);
+                    const ConstraintList subParam = without(s0.parametrization, placeParam);
                     const ConstraintList pregraspList{gc.pregrasp}, graspList{gc.grasp};
 
                     auto addWaypointState = [&](const std::string &suffix, ConstraintList validation) {
@@ -489,16 +511,22 @@ namespace ompl_manip
                     }
                     first0 = chain0.front();
                     first1 = chain1.front();
+                    // The first steps' own leaves: "01" on S0's; "43" on S1's, or "21" on the grasp's and S0's.
+                    const bool crossS1 = crossing(graspParam, s0.parametrization);
+                    const bool crossS0 =
+                        crossing(placeParam, placementSteps ? s1.parametrization : join({&graspParam, &s0.parametrization}));
                     std::vector<std::string> cross0 = chain0, cross1 = chain1;
                     if (crossS1)
                     {
+                        addFoliation(graspFoliation, s1.name, graspParam);
                         cross0.front() = first0 + " (cf)";
-                        crossed.push_back({cross0.front(), {first0, loopName(s1)}});
+                        crossed.push_back({cross0.front(), {first0, graspFoliation}});
                     }
                     if (crossS0)
                     {
+                        addFoliation(placeFoliation, s0.name, placeParam);
                         cross1.front() = first1 + " (cf)";
-                        crossed.push_back({cross1.front(), {first1, loopName(s0)}});
+                        crossed.push_back({cross1.front(), {first1, placeFoliation}});
                     }
                     if (!asStates)
                     {
@@ -527,6 +555,8 @@ namespace ompl_manip
                 graph->addState(s->name, setOf(s->validation), s->waypoint);
             for (const auto &t : transitions)
                 graph->addTransition(t.name, t.origin, t.destination, t.state, setOf(t.parametrization), t.weight);
+            for (const auto &f : foliations)
+                graph->addFoliation(f.name, graph->findState(f.state), setOf(f.parametrization));
             for (const auto &c : crossed)
                 graph->addCrossedFoliationTransition(c.first, graph->findTransition(c.second.first),
                                                      graph->findTransition(c.second.second),

@@ -117,6 +117,19 @@ namespace ompl_manip
                                  std::move(parametrization), weight);
         }
 
+        int ConstraintGraph::addFoliation(const std::string &name, int state, constraints::ConstraintSet parametrization)
+        {
+            if (parametrization.empty())
+                throw std::invalid_argument("ConstraintGraph: foliation '" + name + "' has no parametrization");
+            const int index = addTransition(name, state, state, state, std::move(parametrization), 0.0);
+            auto &t = transitions_[static_cast<std::size_t>(index)];
+            t.foliation = true;
+            t.internal = true;
+            auto &outgoing = states_[static_cast<std::size_t>(state)].outgoing;
+            outgoing.erase(std::remove(outgoing.begin(), outgoing.end(), index), outgoing.end());
+            return index;
+        }
+
         int ConstraintGraph::addCrossedFoliationTransition(const std::string &name, int base, int crossing, double weight)
         {
             if (base < 0 || base >= static_cast<int>(transitions_.size()) || crossing < 0 ||
@@ -128,6 +141,10 @@ namespace ompl_manip
                 throw std::invalid_argument("ConstraintGraph: crossed-foliation transition '" + name +
                                             "': crossing transition '" + transitions_[static_cast<std::size_t>(crossing)].name +
                                             "' induces no foliation (no parametrization)");
+            if (transitions_[static_cast<std::size_t>(base)].foliation)
+                throw std::invalid_argument("ConstraintGraph: crossed-foliation transition '" + name + "': base '" +
+                                            transitions_[static_cast<std::size_t>(base)].name +
+                                            "' is a foliation, not a transition");
             const GraphTransition b = transitions_[static_cast<std::size_t>(base)];
             const int index = addTransition(name, b.origin, b.destination, b.state, b.parametrization, weight);
             transitions_[static_cast<std::size_t>(index)].crossing = crossing;
@@ -357,7 +374,9 @@ namespace ompl_manip
                 if (t.isCrossedFoliation())
                     label.push_back("crossing " + transitions_[static_cast<std::size_t>(t.crossing)].name);
                 std::string style;
-                if (t.isWaypoint())
+                if (t.foliation)
+                    style = ", style=dotted, color=gray60";
+                else if (t.isWaypoint())
                     style = ", style=dashed, penwidth=2";
                 else if (t.isCrossedFoliation())
                     style = ", color=\"black:invis:black\"";

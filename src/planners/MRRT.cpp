@@ -210,6 +210,13 @@ namespace ompl_manip
             if (!hidden)
                 component->nn->add(n);
             registerLeaves(component, n);
+            // A goal region (graph::GraphGoalRegion: the robot's joints free, say) holds more than its
+            // samples: a node that reaches it is a goal node, whatever component it is in.
+            if (!hidden && regionGoal_ && regionGoal_->isSatisfied(n->state))
+            {
+                n->goal = true;
+                component->hasGoal = true;
+            }
             return n;
         }
 
@@ -648,11 +655,13 @@ namespace ompl_manip
             struct Reset
             {
                 const ompl::base::PlannerTerminationCondition *&p;
+                const ompl::base::Goal *&g;
                 ~Reset()
                 {
                     p = nullptr;
+                    g = nullptr;
                 }
-            } reset{ptc_};
+            } reset{ptc_, regionGoal_};
             ptc_ = &ptc;
             const auto &g = space_->graph();
             const double tol = space_->solverSettings().tolerance;
@@ -745,6 +754,13 @@ namespace ompl_manip
             }
             // Every goal of a finite set is a root; a lazily sampled region's samples join one by one.
             const bool lazyGoal = dynamic_cast<ompl::base::GoalLazySamples *>(goal) != nullptr;
+            regionGoal_ = lazyGoal ? goal : nullptr;
+            for (auto *n : nodes_)  // the roots added so far
+                if (regionGoal_ && !n->goal && regionGoal_->isSatisfied(n->state))
+                {
+                    n->goal = true;
+                    n->component->hasGoal = true;
+                }
             std::uint64_t sinceGoalRoot = 0;
             while (!lazyGoal && pis_.haveMoreGoalStates() && pis_.getSampledGoalsCount() < goal->maxSampleCount() && !ptc)
                 if (!pullGoal(ompl::base::plannerAlwaysTerminatingCondition()))
@@ -877,6 +893,7 @@ namespace ompl_manip
             };
             TransitionStatistics total;
             const std::vector<std::string> stems = transitionPropertyStems(g);
+            std::map<std::string, TransitionStatistics> columns;  // by stem: a transition's, or a kind's
             for (std::size_t t = 0; t < statistics_.size() && t < stems.size(); ++t)
             {
                 const TransitionStatistics &s = statistics_[t];
@@ -886,7 +903,21 @@ namespace ompl_manip
                 total.collisions += s.collisions;
                 total.successes += s.successes;
                 total.connections += s.connections;
-                const std::string &stem = stems[t];
+                if (stems[t].empty())
+                    continue;
+                TransitionStatistics &c = columns[stems[t]];
+                c.attempts += s.attempts;
+                c.projectionFailures += s.projectionFailures;
+                c.pathProjectionFailures += s.pathProjectionFailures;
+                c.collisions += s.collisions;
+                c.successes += s.successes;
+                c.connections += s.connections;
+                c.extensionTime += s.extensionTime;
+            }
+            for (const auto &column : columns)
+            {
+                const TransitionStatistics &s = column.second;
+                const std::string &stem = column.first;
                 integer("mrrt_attempts_" + stem, s.attempts);
                 integer("mrrt_successes_" + stem, s.successes);
                 integer("mrrt_projection_failures_" + stem, s.projectionFailures);
@@ -910,15 +941,36 @@ namespace ompl_manip
 
         std::vector<std::string> MRRT::transitionPropertyStems(const graph::ConstraintGraph &graph)
         {
-            std::vector<std::string> stems;
+            std::vector<std::string> stems(graph.transitionCount());
+            std::size_t reported = 0;
+            for (std::size_t t = 0; t < graph.transitionCount(); ++t)
+                reported += graph.transition(static_cast<int>(t)).foliation ? 0 : 1;
+            if (reported > maxTransitionColumns)
+            {
+                // By kind (the column stems "kind_loop", "kind_change", "kind_crossed", "kind_step").
+                for (std::size_t t = 0; t < graph.transitionCount(); ++t)
+                {
+                    const auto &T = graph.transition(static_cast<int>(t));
+                    stems[t] = T.foliation              ? ""
+                               : T.isCrossedFoliation() ? "kind_crossed"
+                               : T.internal             ? "kind_step"
+                               : T.origin == T.destination ? "kind_loop"
+                                                           : "kind_change";
+                }
+                return stems;
+            }
             std::set<std::string> used;  // lower case: SQLite compares column names ignoring case
             const auto lower = [](std::string s) {
                 for (char &c : s)
                     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
                 return s;
             };
+            // "kind_…" stems are the per-kind columns of large graphs: never a transition's.
+            used.insert({"kind_loop", "kind_change", "kind_crossed", "kind_step"});
             for (std::size_t t = 0; t < graph.transitionCount(); ++t)
             {
+                if (graph.transition(static_cast<int>(t)).foliation)
+                    continue;
                 std::string stem = graph.transition(static_cast<int>(t)).name;
                 for (char &c : stem)
                 {
@@ -932,7 +984,7 @@ namespace ompl_manip
                 while (used.count(lower(stem)))
                     stem += "_" + std::to_string(t);
                 used.insert(lower(stem));
-                stems.push_back(std::move(stem));
+                stems[t] = std::move(stem);
             }
             return stems;
         }

@@ -27,8 +27,16 @@
  *    crossing the placement foliation).
  * When the object of h is already held, or is not placeable (fixed root), the placement way-points
  * are dropped (Sec. 4.2.2): S0 → pregrasp → S1. Every state has a loop "loop | <state>" on its own
- * parametrization. Crossed-foliation copies (names ending in " (cf)") are made only where the
- * crossing foliation is not trivial, and only with crossedFoliation on.
+ * parametrization. Crossed-foliation copies (names ending in " (cf)") cross the foliation of their
+ * own pair only: a grasp g > h that of how h sits in g (the grasp's parametrization, over S1: the
+ * foliation "foliation | grasp g > h | S1"), a release that of where h's object rests (its
+ * placement parametrization, or an object with a fixed root its locked joints, over S0:
+ * "foliation | placement <object> | S0"), added with ConstraintGraph::addFoliation. Not the
+ * whole loop of S1 or S0: that leaf fixes every other object too, so with several objects two
+ * components could only meet where all of them already coincide. A copy is made only where its
+ * foliation is not trivial and the first step's own leaf does not already fix it (a fixed-root
+ * object's release step moves in S0, whose leaf holds the object's joints: the crossing could only
+ * meet its own leaf), and only with crossedFoliation on.
  */
 #ifndef OMPL_MANIP_AFFORDANCE_GRAPH_FACTORY_
 #define OMPL_MANIP_AFFORDANCE_GRAPH_FACTORY_

@@ -63,7 +63,11 @@ namespace ompl_manip
             double weight{1.0};  ///< relative probability of being chosen among the origin's transitions
             int crossing{-1};  ///< crossed-foliation: the transition whose reached leaves it targets
             std::vector<int> chain;  ///< way-point: the sub-transitions, in order
-            bool internal{false};  ///< a sub-transition of a way-point transition
+            bool internal{false};  ///< a sub-transition of a way-point transition (or a foliation)
+            /** A foliation only (addFoliation): the leaves of `parametrization` over `state`, which
+                crossed-foliation transitions target; it admits no motion and is in no state's
+                `outgoing`. */
+            bool foliation{false};
 
             bool isCrossedFoliation() const
             {
@@ -97,6 +101,12 @@ namespace ompl_manip
             /** \brief A crossed-foliation copy of `base` that also targets leaves of `crossing` reached by
                 other connected components (Sec. 3.2.3). */
             int addCrossedFoliationTransition(const std::string &name, int base, int crossing, double weight = 1.0);
+            /** \brief A foliation of a state that is not the foliation of any of its motions: the leaves
+                of `parametrization` (a part of a loop's, say one object's placement among several)
+                over `state`. A crossed-foliation transition may cross it (its target then fixes only
+                that part to a leaf reached by another component). It admits no motion: it is internal
+                and is not among the state's outgoing transitions. */
+            int addFoliation(const std::string &name, int state, constraints::ConstraintSet parametrization);
             /** \brief A way-point transition: the chain's transitions (consecutive: each destination is the
                 next origin) become internal; their intermediate states should be way-point states. */
             int addWaypointTransition(const std::string &name, const std::vector<int> &chain, double weight = 1.0);

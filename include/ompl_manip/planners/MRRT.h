@@ -14,7 +14,8 @@
  * extension, adding one node per intermediate state. The new nodes are then
  * connected pairwise and to the nearest nodes of the other components
  * (Alg. 3.3). The planner succeeds when the start and a goal share a
- * component; the solution is a ManipulationPath (segments labelled by
+ * component (with a goal region, sampled lazily — graph::GraphGoalRegion —, also when a node of
+ * the start's component lies in the region itself); the solution is a ManipulationPath (segments labelled by
  * transition), added to the problem definition as a ManipulationPathGeometric:
  * the PathGeometric of its interpolation points, which carries the segments
  * (dynamic_pointer_cast the solution path to reach them).
@@ -39,8 +40,14 @@
  *      names do) the stem of an earlier transition, followed by "_<index of t>".
  *      Stems are thus unique and depend only on the graph; no "mrrt_<counter>_" is
  *      a prefix of another, so no two columns coincide (nor with the totals or
- *      OMPL's own columns, none of which is "mrrt_<counter>_..."). 7 columns per transition:
- *      SQLite's default limit of 2000 columns holds ~280 transitions.
+ *      OMPL's own columns, none of which is "mrrt_<counter>_..."). 7 columns per transition;
+ *      foliations (ConstraintGraph::addFoliation) have none. A graph with more than
+ *      maxTransitionColumns (40) other transitions has instead the sums over four kinds of
+ *      transitions, with the stems kind_loop (origin = destination), kind_change (to another
+ *      state), kind_crossed (crossed-foliation) and kind_step (sub-transitions of way-point
+ *      chains): the `runs` table of one database holds every planner's columns, and SQLite's
+ *      default limit is 2000 (the largest rearrangement graph has 265 transitions: 1855 columns
+ *      for that one planner); printTransitionStatistics still lists every transition.
  *  - progress properties (getPlannerProgressProperties(), sampled by Benchmark
  *    from another thread every Request::timeBetweenUpdates): "iterations INTEGER",
  *    "nodes INTEGER", "components INTEGER", "extension attempts INTEGER",
@@ -111,8 +118,14 @@ namespace ompl_manip
             void getPlannerData(ompl::base::PlannerData &data) const override;
 
             /** \brief The column-safe stem of every transition's property names (indexed like the graph's
-                transitions; the rule is in the file comment). */
+                transitions; the rule is in the file comment): empty for a foliation (it admits no motion);
+                with more than maxTransitionColumns other transitions, the stem of the transition's kind. */
             static std::vector<std::string> transitionPropertyStems(const graph::ConstraintGraph &graph);
+            /** \brief Transitions (foliations not counted) up to which each has columns of its own: 40 × 7 =
+                280 columns, so that seven MRRT planners of one benchmark stay within SQLite's default limit
+                of 2000 columns per table (ompl_benchmark_statistics puts every planner's run properties in
+                one `runs` table) next to OMPL's own columns. */
+            static constexpr std::size_t maxTransitionColumns = 40;
 
             /** \brief The nearest-neighbour structure of every component (one per connected component,
                 created as components are), e.g. setNearestNeighbors<ompl::NearestNeighborsLinear>();
@@ -308,6 +321,7 @@ namespace ompl_manip
             std::vector<std::unique_ptr<graph::TransitionProjector>> projectors_;
             std::unique_ptr<model::PathWalker> walker_;
             const ompl::base::PlannerTerminationCondition *ptc_{nullptr};  // during solve()
+            const ompl::base::Goal *regionGoal_{nullptr};  // during solve(), a lazily sampled goal: nodes are tested against it
             constraints::FunctionWorkspace functions_;
             std::shared_ptr<spaces::ConfigurationStateSampler> sampler_;
             ompl::base::State *scratch_{nullptr};

@@ -14,20 +14,21 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
 
-# ompl_manip_add_test(NAME [NO_SANITIZER] [TIMEOUT SECONDS] SOURCES...): NO_SANITIZER labels the
+# ompl_manip_add_test(NAME [NO_SANITIZER] [TIMEOUT SECONDS] [LABELS L...] SOURCES...): LABELS adds CTest
+# labels ("slow": plans of minutes, which ./run test runs only in part, see run). NO_SANITIZER labels the
 # suite "no_sanitizer"; ./run test skips such suites in its ASan+UBSan pass. Use it for suites whose
 # states are allocated inside Debian's prebuilt libompl (ompl::base::ConstrainedStateSpace):
 # under ASan our build and libompl disagree on Eigen's aligned allocation, and ASan reports a
 # bad free inside libompl that is not ours to fix. TIMEOUT sets CTest's TIMEOUT of every test of
 # the suite (a test still running then fails): for suites that check that calls return.
 function(ompl_manip_add_test NAME)
-  cmake_parse_arguments(ARG "NO_SANITIZER" "TIMEOUT" "" ${ARGN})
+  cmake_parse_arguments(ARG "NO_SANITIZER" "TIMEOUT" "LABELS" ${ARGN})
   if(NOT ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "ompl_manip_add_test(${NAME} ...): no source files given")
   endif()
-  set(labels "")
+  set(labels ${ARG_LABELS})
   if(ARG_NO_SANITIZER)
-    set(labels "no_sanitizer")
+    list(APPEND labels "no_sanitizer")
   endif()
   add_executable(${NAME} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${NAME} PRIVATE ompl_manip GTest::gtest_main GTest::gmock)
@@ -143,6 +144,12 @@ target_link_libraries(test_path_checker PRIVATE ompl_manip_test_planning)
 # Goals given by object poses (graph/GoalRegion.h): sampling, validation, plans through OMPL.
 ompl_manip_add_test(test_goal_region test_goal_region.cpp)
 target_link_libraries(test_goal_region PRIVATE ompl_manip_test_planning)
+# The thesis's experiments as scenario files: the files and graphs, and (slow) one plan of each.
+ompl_manip_add_test(test_thesis_scenarios test_thesis_scenarios.cpp)
+target_link_libraries(test_thesis_scenarios PRIVATE ompl_manip_test_planning)
+ompl_manip_add_test(test_thesis_scenario_plans LABELS slow TIMEOUT 1200 test_thesis_scenarios.cpp)
+target_compile_definitions(test_thesis_scenario_plans PRIVATE OMPL_MANIP_THESIS_PLANS)
+target_link_libraries(test_thesis_scenario_plans PRIVATE ompl_manip_test_planning)
 # util::InterruptScope, the projectors and spaces under it, planners::Interruptible
 ompl_manip_add_test(test_interrupt test_interrupt.cpp)
 # collision layer, bad input: malformed meshes, scales, primitive sizes, COLLADA node graphs

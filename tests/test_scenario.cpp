@@ -384,8 +384,13 @@ TEST_F(ScenarioTest, BadValues)
                 AllOf(HasSubstr(source + ": rules[0].gripper: "), HasSubstr("regular expression"), HasSubstr("\"ur5/(\"")));
     EXPECT_THAT(errorOf(scenarioWith({{"goal", "goal:\n  objects: {ball: {grasp: \"ur5/gripper\"}}\n"}})),
                 AllOf(HasSubstr(source + ": goal.objects.ball.grasp: "), HasSubstr("\"ur5/gripper\"")));
-    EXPECT_THAT(errorOf(scenarioWith({{"goal", "goal:\n  objects: {ball: {grasp: \"a > b\", xyz: [0, 0, 1]}}\n"}})),
-                AllOf(HasSubstr(source + ": goal.objects.ball: "), HasSubstr("unknown key \"xyz\"")));
+    // A pose and a grasp together: a goal's object held at that pose; never a start's.
+    EXPECT_THAT(errorOf(scenarioWith({{"start", "start:\n  objects: {ball: {grasp: \"a > b\", xyz: [0, 0, 1], rpy: [0, 0, 0]}}\n"}})),
+                AllOf(HasSubstr(source + ": start.objects.ball: "), HasSubstr("a pose or a grasp, not both")));
+    EXPECT_THAT(errorOf(scenarioWith({{"goal", "goal:\n  objects: {ball: {grasp: \"a > b\", xyz: [0, 0, 1], size: 2}}\n"}})),
+                AllOf(HasSubstr(source + ": goal.objects.ball: "), HasSubstr("\"size\"")));
+    EXPECT_EQ(errorOf(scenarioWith({{"goal", "goal:\n  objects: {ball: {grasp: \"a > b\", xyz: [0, 0, 1], rpy: [0, 0, 0]}}\n"}})),
+              "no error");
     EXPECT_THAT(errorOf(scenarioWith({{"rest", "disable_collisions: [[ur5/base_link, ur5/base_link]]\n"}})),
                 AllOf(HasSubstr(source + ": disable_collisions[0]: "), HasSubstr("\"ur5/base_link\"")));
 }

@@ -27,6 +27,7 @@ models:
     documentation: ../../demos/models/placard.srdf
     root_joint: floating
     bounds: {lower: [-0.4, -1.0, 0.2], upper: [1.2, 1.0, 2.0]}
+graph: {max_points_per_unit_length: 100}   # path projection of 7-DoF arm motions (measured: 20 fails most transport paths)
 rules:
   - {gripper: "dual_arm/(left|right)_gripper", handle: "placard/(upper|lower)", allow: true}
 start:
@@ -36,14 +37,10 @@ start:
   objects:
     placard: {grasp: "dual_arm/right_gripper > placard/upper"}
 goal:
-  # robot joints listed only until object-pose goals land
-  joints: {dual_arm/left_s0: 0, dual_arm/left_s1: 0.9331579769662859, dual_arm/left_e0: 0,
-           dual_arm/left_e1: -1.4565964740587118, dual_arm/left_w0: -1.5707963267948966,
-           dual_arm/left_w1: 1.5707963267948966, dual_arm/left_w2: -2.322634529359692,
-           dual_arm/right_s0: 0, dual_arm/right_s1: 0, dual_arm/right_e0: 0, dual_arm/right_e1: 0,
-           dual_arm/right_w0: 0, dual_arm/right_w1: 0, dual_arm/right_w2: 0}
+  # the placard turned by 180 degrees about the vertical axis through its pole (start: yaw -90
+  # degrees), held by the left hand at the lower handle; the robot's joints are free (a goal region)
   objects:
-    placard: {grasp: "dual_arm/left_gripper > placard/lower"}
+    placard: {xyz: [0.55, 0.05, 0.925], rpy: [0, 0, 1.5707963267948966], grasp: "dual_arm/left_gripper > placard/lower"}
 planners:
   # transition_weights: the releases onto the (unreachable) table are never tried: the placard is
   # kept in hand, as in the thesis.

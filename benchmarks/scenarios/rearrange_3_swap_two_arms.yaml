@@ -29,6 +29,7 @@ models:
     documentation: ../../demos/models/handle_box.srdf
     root_joint: floating
     bounds: {lower: [0.25, -0.55, 0.75], upper: [0.9, 0.55, 1.4]}
+graph: {max_points_per_unit_length: 100}   # path projection of 7-DoF arm motions (measured: 20 fails most transport paths)
 rules:
   - {gripper: ".*", handle: "box_./top", allow: true}
   - {gripper: ".*", handle: ".*", allow: false}
@@ -40,9 +41,7 @@ start:
     box_a: {xyz: [0.48, -0.1, 0.802], rpy: [0, 0, 0]}
     box_b: {xyz: [0.48, 0.1, 0.802], rpy: [0, 0, 0]}
 goal:
-  # robot joints listed only until object-pose goals land
-  joints: {dual_arm/left_s1: 0.3927, dual_arm/left_e1: -1.4290, dual_arm/left_w1: 1.3200,
-           dual_arm/right_s1: 0.3927, dual_arm/right_e1: -1.4290, dual_arm/right_w1: 1.3200}
+  # objects only: the robot's joints are free (a goal region)
   objects:
     box_a: {xyz: [0.48, 0.1, 0.802], rpy: [0, 0, 0]}
     box_b: {xyz: [0.48, -0.1, 0.802], rpy: [0, 0, 0]}

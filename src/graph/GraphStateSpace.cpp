@@ -503,5 +503,34 @@ namespace ompl_manip
                 });
         }
 
+
+        GraphSpaceInformation::GraphSpaceInformation(const GraphStateSpacePtr &space)
+          : ompl::base::SpaceInformation(space)
+        {
+        }
+
+        void GraphSpaceInformation::printProperties(std::ostream &out) const
+        {
+            const auto &space = getStateSpace();
+            out << "Properties of the state space '" << space->getName() << "'\n"
+                << "  - signature:";
+            std::vector<int> signature;
+            space->computeSignature(signature);
+            for (int x : signature)
+                out << " " << x;
+            out << "\n  - dimension: " << space->getDimension() << "\n  - extent: " << space->getMaximumExtent() << "\n";
+            if (!isSetup())
+            {
+                out << "Call setup() before to get more information\n";
+                return;
+            }
+            const unsigned int n = propertySamples;
+            out << "  - probability of valid states: " << probabilityOfValidState(n) << " (" << n << " samples)\n"
+                << "  - average length of a valid motion: " << averageValidMotionLength(n) << " (" << n << " samples)\n";
+            double uniform = 0.0, near = 0.0, gaussian = 0.0;
+            samplesPerSecond(uniform, near, gaussian, n);
+            out << "  - average number of samples drawn per second: sampleUniform()=" << uniform
+                << " sampleUniformNear()=" << near << " sampleGaussian()=" << gaussian << " (" << n << " samples)\n";
+        }
     }  // namespace graph
 }  // namespace ompl_manip

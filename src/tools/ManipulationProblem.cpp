@@ -35,7 +35,7 @@ namespace ompl_manip
         ompl::geometric::SimpleSetupPtr makeGraphSetup(const ManipulationProblem &problem, projection::ProjectorType projector)
         {
             auto space = std::make_shared<graph::GraphStateSpace>(problem.graph, projector, problem.projectorSettings);
-            auto ss = std::make_shared<ompl::geometric::SimpleSetup>(space);
+            auto ss = std::make_shared<ompl::geometric::SimpleSetup>(std::make_shared<graph::GraphSpaceInformation>(space));
             auto si = ss->getSpaceInformation();
             ss->setStateValidityChecker(std::make_shared<spaces::CollisionValidityChecker>(si, problem.collision));
             si->setStateValidityCheckingResolution(validityResolution(problem, *space));

@@ -566,7 +566,26 @@ namespace ompl_manip
                             const std::string okey = key + "." + it->first.Scalar();
                             const YAML::Node v = it->second;
                             ObjectPlacement placement;
-                            if (v.IsMap() && v["grasp"])
+                            if (v.IsMap() && v["grasp"] && (v["xyz"] || v["rpy"]))
+                            {
+                                // Held at a pose: a goal region's object (the robot free to hold it there).
+                                if (path == "start")
+                                    fail(v, okey, "a start object takes a pose or a grasp, not both", describe(v),
+                                         "a pose and a grasp together describe a goal: the object held at that pose");
+                                checkKeys(v, okey, {"grasp", "xyz", "rpy"});
+                                const std::string text = string(v["grasp"], okey + ".grasp");
+                                const auto gh = splitGrasp(text);
+                                if (gh.first.empty() || gh.second.empty())
+                                    fail(v["grasp"], okey + ".grasp", "expected \"gripper > handle\", got", text);
+                                placement.grasp = gh.first + " > " + gh.second;
+                                YAML::Node at;
+                                if (v["xyz"])
+                                    at["xyz"] = v["xyz"];
+                                if (v["rpy"])
+                                    at["rpy"] = v["rpy"];
+                                placement.pose = pose(at, okey);
+                            }
+                            else if (v.IsMap() && v["grasp"])
                             {
                                 checkKeys(v, okey, {"grasp"});
                                 const std::string text = string(v["grasp"], okey + ".grasp");

@@ -269,8 +269,13 @@ namespace ompl_manip
             region.reference = configurationOf(spec, &start_);  // the free joints keep the start's values
             std::vector<std::pair<std::string, std::string>> grasps;
             for (const auto &kv : spec.objects)
-                if (!kv.second.pose)
+                if (!kv.second.grasp.empty())
+                {
                     grasps.push_back(splitGrasp(kv.second.grasp));
+                    if (grasps.back().second.compare(0, kv.first.size() + 1, kv.first + "/") != 0)
+                        throw error(spec.key + ".objects." + kv.first + ".grasp",
+                                    "the handle is not one of object '" + kv.first + "'", grasps.back().second);
+                }
             try
             {
                 region.state = factory_->stateName(grasps);
@@ -311,7 +316,7 @@ namespace ompl_manip
             // Every placed object on a contact surface (its pose is locked: nothing else can fix it).
             for (const auto &kv : spec.objects)
             {
-                if (!kv.second.pose || !factory_->placeable(kv.first))
+                if (!kv.second.pose || !kv.second.grasp.empty() || !factory_->placeable(kv.first))
                     continue;
                 const affordance::PlacementConstraints pc = factory_->placementConstraints(kv.first, s.placementMargin);
                 Eigen::VectorXd e(pc.placement->size());
@@ -326,8 +331,8 @@ namespace ompl_manip
             // joint limits that holds it at its goal pose (the other objects where the goal puts them).
             for (const auto &kv : spec.objects)
             {
-                if (!kv.second.pose)
-                    continue;
+                if (!kv.second.pose || !kv.second.grasp.empty())
+                    continue;  // held at its pose: the region's own sample below shows whether it can be
                 const int rj = device_->findJoint(kv.first + "/root_joint");
                 const model::Joint &root = device_->joints()[static_cast<std::size_t>(rj)];
                 if ((start_.segment(root.iq, root.nq) - q.segment(root.iq, root.nq)).norm() <= configurationTolerance)

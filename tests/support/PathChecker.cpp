@@ -1085,6 +1085,8 @@ namespace path_checker
                             fail(what + ": bad grasp '" + kv.second["grasp"].as<std::string>() + "'");
                         g.gripper = gh[0];
                         g.handle = gh[1];
+                        if (kv.second["xyz"] || kv.second["rpy"])  // held at a pose (a goal): both
+                            g.pose = yamlPose(kv.second, what + "." + name);
                     }
                     else
                         g.pose = yamlPose(kv.second, what + "." + name);
@@ -1378,16 +1380,14 @@ namespace path_checker
                 if (!m || m->rootLink < 0)
                     continue;
                 const Pose &root = poses[static_cast<std::size_t>(m->rootLink)];
-                Pose expected;
                 if (kv.second.pose)
-                    expected = *kv.second.pose;
-                else
+                    note(poseDistance(*kv.second.pose, root), "object " + kv.first);
+                if (!kv.second.gripper.empty())
                 {
                     const FrameInfo &g = *findFrame(grippers, kv.second.gripper), &h = *findFrame(handles, kv.second.handle);
                     const Pose handleInRoot = root.inverse() * frame(poses, h);
-                    expected = frame(poses, g) * handleInRoot.inverse();
+                    note(poseDistance(frame(poses, g) * handleInRoot.inverse(), root), "object " + kv.first + " (grasp)");
                 }
-                note(poseDistance(expected, root), "object " + kv.first);
             }
             return worst;
         }

@@ -65,8 +65,9 @@
  *  - joint limits: revolute and prismatic joints within their URDF limits, planar and floating
  *    roots within the scenario's bounds, unit (cos, sin) pairs and quaternions;
  *  - start and goal: the first configuration equals the scenario's start and the last one one of
- *    its goals: joints by name (others are not compared), objects by their root link's world pose
- *    or, for {grasp: "g > h"}, the pose at which h coincides exactly with g.
+ *    its goals: joints by name (others are not compared; a goal that lists none leaves the robot
+ *    free), objects by their root link's world pose and, for {grasp: "g > h"}, the pose at which h
+ *    coincides exactly with g (both, for a goal's object held at a pose).
  */
 #ifndef OMPL_MANIP_TESTS_SUPPORT_PATH_CHECKER_
 #define OMPL_MANIP_TESTS_SUPPORT_PATH_CHECKER_

@@ -151,6 +151,20 @@ namespace ompl_manip
 
         /** \brief Draws a graph state uniformly (every state, way-point states included), then a
             configuration in it. */
+        /** \brief The SpaceInformation of a GraphStateSpace. Its printProperties() (which
+            ompl::tools::Benchmark writes into every log) measures sampling, the probability of valid
+            states and the length of valid motions on propertySamples samples instead of OMPL's 1000:
+            each sample of a graph space is a projection, each motion a certified walk, and on the
+            largest rearrangement graph OMPL's 3000-odd measurements took about ten minutes before
+            the first run. */
+        class GraphSpaceInformation : public ompl::base::SpaceInformation
+        {
+        public:
+            explicit GraphSpaceInformation(const GraphStateSpacePtr &space);
+            void printProperties(std::ostream &out = std::cout) const override;
+            static constexpr unsigned int propertySamples = 50;
+        };
+
         class GraphStateSampler : public ompl::base::StateSampler
         {
         public:

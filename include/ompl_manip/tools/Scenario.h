@@ -57,7 +57,9 @@
  * started). ScenarioWorld refuses a region (the key named) whose placed object is off every
  * contact surface, whose moved object (goal pose != start pose) no allowed grasp holds within the
  * joint limits in ScenarioLimits::reachAttempts attempts per grasp, or of which no collision-free
- * configuration is found in ScenarioLimits::goalSampleAttempts attempts.
+ * configuration is found in ScenarioLimits::goalSampleAttempts attempts. In a goal, an object may
+ * take a pose and a grasp together ({xyz, rpy, grasp: "g > h"}): held by g at that pose (a placard
+ * turned in the air, say); the start takes one or the other.
  *
  * Three steps, three units (tools/):
  *   - loadScenario() (the reader) checks the syntax (types, required keys, unknown or duplicate
@@ -163,7 +165,7 @@ namespace ompl_manip
         struct ObjectPlacement
         {
             std::optional<model::Transform> pose;
-            std::string grasp;  ///< "gripper > handle" when pose is empty
+            std::string grasp;  ///< "gripper > handle" (with a pose too: held there, goals only)
         };
 
         struct ConfigurationSpec

@@ -994,17 +994,24 @@ namespace ompl_manip
             if (!space_)
                 return;
             const auto &g = space_->graph();
-            out << std::left << std::setw(40) << "transition" << std::right << std::setw(9) << "attempts" << std::setw(9)
-                << "proj.fail" << std::setw(9) << "path.fail" << std::setw(9) << "collide" << std::setw(9) << "success"
-                << std::setw(9) << "connect" << std::setw(10) << "time (s)" << "\n";
+            // The name column as wide as the longest name; every number column one wider than its header.
+            std::size_t width = std::string("transition").size();
+            for (std::size_t t = 0; t < g.transitionCount(); ++t)
+                width = std::max(width, g.transition(static_cast<int>(t)).name.size());
+            const int w = 11;
+            std::ostringstream table;
+            table << std::left << std::setw(static_cast<int>(width)) << "transition" << std::right << std::setw(w)
+                  << "attempts" << std::setw(w) << "proj.fail" << std::setw(w) << "path.fail" << std::setw(w) << "collide"
+                  << std::setw(w) << "success" << std::setw(w) << "connect" << std::setw(w) << "time (s)" << "\n";
             for (std::size_t t = 0; t < statistics_.size() && t < g.transitionCount(); ++t)
             {
                 const auto &s = statistics_[t];
-                out << std::left << std::setw(40) << g.transition(static_cast<int>(t)).name << std::right << std::setw(9)
-                    << s.attempts << std::setw(9) << s.projectionFailures << std::setw(9) << s.pathProjectionFailures
-                    << std::setw(9) << s.collisions << std::setw(9) << s.successes << std::setw(9) << s.connections
-                    << std::setw(10) << std::setprecision(3) << s.extensionTime << "\n";
+                table << std::left << std::setw(static_cast<int>(width)) << g.transition(static_cast<int>(t)).name
+                      << std::right << std::setw(w) << s.attempts << std::setw(w) << s.projectionFailures << std::setw(w)
+                      << s.pathProjectionFailures << std::setw(w) << s.collisions << std::setw(w) << s.successes
+                      << std::setw(w) << s.connections << std::setw(w) << std::setprecision(3) << s.extensionTime << "\n";
             }
+            out << table.str();
         }
     }  // namespace planners
 }  // namespace ompl_manip

@@ -284,7 +284,7 @@ namespace ompl_manip
             const ot::Benchmark::Request request(timeLimit, 4096.0, runs, 0.05, false, false, true);
             if (options_.progress)
                 *options_.progress << "== " << scenario.name << ": " << scenario.planners.size() << " planner(s) x "
-                                   << runs << " run(s) of at most " << timeLimit << " s" << std::endl;
+                                   << runs << " run(s) of at most " << toText(timeLimit) << " s" << std::endl;
             for (Group &group : groups)
                 group.benchmark->benchmark(request);
             for (std::size_t k = 1; k < groups.size(); ++k)

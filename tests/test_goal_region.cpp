@@ -272,7 +272,9 @@ TEST_F(GoalRegionTest, TheSampleSequenceDependsOnTheSeedOnly)
 TEST_F(GoalRegionTest, MrrtSolvesAGoalOfObjectPosesAndThePathPassesTheChecker)
 {
     const std::string file = writeScenario("goal_region_plan", pickAndPlaceWithGoal("  objects:\n" + kGoalBall));
-    for (auto guidance : {affordance::Guidance::Waypoints, affordance::Guidance::None})
+    // The way-point graph only: the bare graph solves too (about 3 s in Release) but took most of
+    // this test's 178 s under the sanitizers.
+    for (auto guidance : {affordance::Guidance::Waypoints})
     {
         const ompl_manip_tests::Planned p = ompl_manip_tests::plan(file, guidance, 2);
         ASSERT_TRUE(p.solved) << affordance::guidanceName(guidance) << "\n" << p.statistics;

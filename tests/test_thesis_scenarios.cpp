@@ -94,7 +94,8 @@ TEST_P(ThesisScenarioPlan, MrrtSolvesAndThePathPassesTheChecker)
     const Case &c = GetParam();
     const std::string file = ompl_manip_tests::scenarioFile(c.scenario + ".yaml");
     ompl_manip_tests::PlanOptions options;
-    options.parameters = {};  // the scenario's own MRRT_waypoint parameters are not read here: set them
+    // The parameters of the scenario's own MRRT_waypoint planner.
+    options.parameters = {};
     {
         const tools::Scenario s = tools::loadScenario(file);
         for (const auto &p : s.planners)

@@ -20,6 +20,18 @@ namespace ompl_manip
     {
         namespace
         {
+            /** a += b, counter by counter (totals and per-column sums of getPlannerData). */
+            void accumulate(TransitionStatistics &a, const TransitionStatistics &b)
+            {
+                a.attempts += b.attempts;
+                a.projectionFailures += b.projectionFailures;
+                a.pathProjectionFailures += b.pathProjectionFailures;
+                a.collisions += b.collisions;
+                a.successes += b.successes;
+                a.connections += b.connections;
+                a.extensionTime += b.extensionTime;
+            }
+
             /** Default extension range along loop transitions, as a fraction of the space's extent
                 (measured on the planar, bottle and trivial problems, see bench_mrrt). */
             constexpr double defaultRangeFraction = 0.05;
@@ -710,6 +722,7 @@ namespace ompl_manip
             }
 
             unsigned int invalidGoals = 0;
+            std::size_t goalRoots = 0;  // goal samples rooted by this solve()
             auto pullGoal = [&](const ompl::base::PlannerTerminationCondition &cond) {
                 const ompl::base::State *gst = pis_.nextGoal(cond);
                 if (!gst)
@@ -727,6 +740,7 @@ namespace ompl_manip
                 c->hasGoal = true;
                 Node *n = addNode(q, gs, c, false);
                 n->goal = true;
+                ++goalRoots;
                 // A goal may be directly reachable from the roots.
                 for (auto *m : nodes_)
                     if (m != n && (m->start || m->goal))
@@ -781,7 +795,8 @@ namespace ompl_manip
                 // goalRootInterval_ times 2^(roots - 1), so that the roots' cost (every component is
                 // extended at every iteration) stays logarithmic in the iterations.
                 if (lazyGoal && pis_.haveMoreGoalStates() && !ptc &&
-                    sinceGoalRoot >= static_cast<std::uint64_t>(goalRootInterval_) << std::min<std::size_t>(goalCount() - 1, 40))
+                    sinceGoalRoot >= static_cast<std::uint64_t>(goalRootInterval_)
+                                         << std::min<std::size_t>(goalRoots > 0 ? goalRoots - 1 : 0, 40))
                 {
                     sinceGoalRoot = 0;
                     pullGoal(ompl::base::plannerAlwaysTerminatingCondition());
@@ -896,23 +911,9 @@ namespace ompl_manip
             std::map<std::string, TransitionStatistics> columns;  // by stem: a transition's, or a kind's
             for (std::size_t t = 0; t < statistics_.size() && t < stems.size(); ++t)
             {
-                const TransitionStatistics &s = statistics_[t];
-                total.attempts += s.attempts;
-                total.projectionFailures += s.projectionFailures;
-                total.pathProjectionFailures += s.pathProjectionFailures;
-                total.collisions += s.collisions;
-                total.successes += s.successes;
-                total.connections += s.connections;
-                if (stems[t].empty())
-                    continue;
-                TransitionStatistics &c = columns[stems[t]];
-                c.attempts += s.attempts;
-                c.projectionFailures += s.projectionFailures;
-                c.pathProjectionFailures += s.pathProjectionFailures;
-                c.collisions += s.collisions;
-                c.successes += s.successes;
-                c.connections += s.connections;
-                c.extensionTime += s.extensionTime;
+                accumulate(total, statistics_[t]);
+                if (!stems[t].empty())
+                    accumulate(columns[stems[t]], statistics_[t]);
             }
             for (const auto &column : columns)
             {

@@ -646,3 +646,54 @@ TEST(ConfigurationSpace, SampleUniformNear)
         EXPECT_LE(v.cwiseAbs().maxCoeff(), r + 1e-12);
     }
 }
+
+TEST(ConfigurationSpace, BlockedDirections)
+{
+    // The layout of makeSpace(): velocity indices r1 0, r3 1..3, so2 4, planar 5..7 (x, y, θ),
+    // so3 8..10, se3 11..13 (translation), 14..16; plus a revolute joint with less than a turn
+    // (velocity 17) and one whose range holds a whole turn (velocity 18), both angular.
+    ConfigurationSpace s = makeSpace();
+    s.addRealVector("short", Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0), true);
+    s.addRealVector("long", Eigen::VectorXd::Constant(1, -4.0), Eigen::VectorXd::Constant(1, 4.0), true);
+    ASSERT_EQ(s.nv(), kNv + 2);
+    std::vector<int> blocked{42};  // cleared first
+    Vec q = s.neutral();
+    // Inside every bound nothing is blocked, whatever the velocity.
+    Vec v = Vec::Ones(s.nv());
+    s.blockedDirections(q, v, blocked);
+    EXPECT_TRUE(blocked.empty());
+    // On bounds: r1 at its upper bound, r3 y at its lower, planar x at its upper, se3 z at its lower,
+    // "short" at its lower and "long" at its upper bound.
+    q[0] = 2.0;
+    q[2] = -2.0;
+    q[6] = 3.0;
+    q[kSE3Trans + 2] = -0.5;
+    q[kNq] = -1.0;
+    q[kNq + 1] = 4.0;
+    v = Vec::Zero(s.nv());
+    v[0] = 0.3;    // out of r1's upper bound: blocked
+    v[2] = -1e-6;  // out of r3 y's lower bound: blocked
+    v[1] = 5.0;    // r3 x inside: free
+    v[5] = 1.0;    // planar x out of its upper bound: blocked
+    v[7] = 1.0;    // planar θ: unbounded
+    v[4] = -1.0;   // SO(2): unbounded
+    v[13] = -2.0;  // se3 z out of its lower bound: blocked
+    v[17] = -0.1;  // "short" below its lower bound: blocked
+    v[18] = 0.1;   // "long" past its upper bound: a whole turn fits, not blocked
+    s.blockedDirections(q, v, blocked);
+    EXPECT_EQ(blocked, (std::vector<int>{0, 2, 5, 13, 17}));
+    // Pointing inwards from the same bounds: nothing blocked.
+    s.blockedDirections(q, -v, blocked);
+    EXPECT_TRUE(blocked.empty());
+    // Within the tolerance of a bound counts as on it; further inside does not.
+    q[0] = 2.0 - 1e-10;
+    v = Vec::Zero(s.nv());
+    v[0] = 1.0;
+    s.blockedDirections(q, v, blocked);
+    EXPECT_EQ(blocked, std::vector<int>{0});
+    q[0] = 2.0 - 1e-6;
+    s.blockedDirections(q, v, blocked);
+    EXPECT_TRUE(blocked.empty());
+    s.blockedDirections(q, v, blocked, 1e-5);
+    EXPECT_EQ(blocked, std::vector<int>{0});
+}

@@ -336,6 +336,61 @@ TEST(NewtonRaphson, BoundsAreRespected)
     EXPECT_NEAR(q[0], 0.25, 1e-12);
 }
 
+TEST(NewtonRaphson, CoordinatesOnABoundAreFrozen)
+{
+    // x − y = −1 with x ∈ [0, 1], y ∈ [−10, 10]. From (0, 0) the least-norm step (−½, ½) leaves
+    // x's lower bound; clamping it coordinate-wise would halve the error per iteration (about 30
+    // iterations to 1e-9). With x frozen on its bound the step is (0, 1): solved exactly, at
+    // (0, 1), in one step, for every step policy. From (0.5, 0) the first step stops on the bound
+    // (maxStepWithinBounds) at (0, 0.5), the second is (0, 0.5).
+    auto f = linear(Eigen::Vector2d(1.0, -1.0), -1.0, "x - y = -1");
+    auto space = std::make_shared<ConfigurationSpace>();
+    space->addRealVector("xy", Eigen::Vector2d(0.0, -10.0), Eigen::Vector2d(1.0, 10.0));
+    for (StepPolicy policy : {StepPolicy::LineSearch, StepPolicy::Constant})
+    {
+        SolverSettings settings;
+        settings.stepPolicy = policy;
+        NewtonRaphsonSolver solver(space, single(f), settings);
+        Vec q = Eigen::Vector2d(0.0, 0.0);
+        EXPECT_EQ(solver.solve(q), SolverStatus::Success) << static_cast<int>(policy);
+        EXPECT_NEAR(q[0], 0.0, 1e-12);
+        EXPECT_NEAR(q[1], 1.0, 1e-12);
+        EXPECT_EQ(solver.iterations(), 1u);
+        q = Eigen::Vector2d(0.5, 0.0);
+        EXPECT_EQ(solver.solve(q), SolverStatus::Success) << static_cast<int>(policy);
+        EXPECT_NEAR(q[0], 0.0, 1e-12);
+        EXPECT_NEAR(q[1], 1.0, 1e-12);
+        EXPECT_EQ(solver.iterations(), 2u);
+    }
+    // A step into the bounds is not frozen: x + y = 1 from (0, 0) is the least-norm (½, ½).
+    NewtonRaphsonSolver inward(space, single(linear(Eigen::Vector2d(1.0, 1.0), 1.0, "x + y = 1")));
+    Vec q = Eigen::Vector2d(0.0, 0.0);
+    EXPECT_EQ(inward.solve(q), SolverStatus::Success);
+    EXPECT_NEAR(q[0], 0.5, 1e-12);
+    EXPECT_NEAR(q[1], 0.5, 1e-12);
+    // Every coordinate frozen and the level unsatisfied: out of bounds, not singular. x = 2 and
+    // y = 20 from the corner (1, 10).
+    ConstraintSet both;
+    both.add(std::make_shared<Constraint>(linear(Eigen::Vector2d(1.0, 0.0), 2.0, "x = 2")));
+    both.add(std::make_shared<Constraint>(linear(Eigen::Vector2d(0.0, 1.0), 20.0, "y = 20")));
+    NewtonRaphsonSolver corner(space, both);
+    q = Eigen::Vector2d(1.0, 10.0);
+    EXPECT_EQ(corner.solve(q), SolverStatus::OutOfBounds);
+    EXPECT_EQ(q, Vec(Eigen::Vector2d(1.0, 10.0)));
+    // In a hierarchy, a frozen coordinate is frozen in every level: level 0 x + y = 1, level 1
+    // x = −1 (below x's bound). From (0, 1) level 0 holds; level 1 pushes x out of its bound in
+    // level 0's null space (−½, ½): frozen, the null space of level 0 with x fixed is {0}: level
+    // 1 cannot be reduced, and the solver stops with level 0 still satisfied.
+    ConstraintSet levels;
+    levels.add(std::make_shared<Constraint>(linear(Eigen::Vector2d(1.0, 1.0), 1.0, "x + y = 1")), 0);
+    levels.add(std::make_shared<Constraint>(linear(Eigen::Vector2d(1.0, 0.0), -1.0, "x = -1")), 1);
+    NewtonRaphsonSolver stack(space, levels);
+    q = Eigen::Vector2d(0.0, 1.0);
+    EXPECT_EQ(stack.solve(q), SolverStatus::OutOfBounds);
+    EXPECT_NEAR(q[0] + q[1], 1.0, 1e-12);
+    EXPECT_GE(q[0], 0.0);
+}
+
 // ==================================================================== (c) step policies
 
 TEST(NewtonRaphson, EveryStepPolicySolvesTheCircle)

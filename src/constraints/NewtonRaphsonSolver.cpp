@@ -154,31 +154,26 @@ namespace ompl_manip
                 if (iterations_ >= settings_.maxIterations)
                     return clamped ? SolverStatus::OutOfBounds : SolverStatus::MaxIterations;
 
-                // Descent direction: stack of tasks over levels 0..k (levels above k are satisfied and
-                // constrain the step through their null space).
-                int rankK = 0;
-                if (k == 0)
-                    rankK = leastNormStep(J_[0], e_[0], cod_[0]);
-                else
-                {
-                    dq_.setZero();
-                    N_.setIdentity();
-                    for (unsigned int l = 0; l <= k; ++l)
+                // Descent direction (direction(k)); with bounds, an active set: a coordinate on a bound
+                // that the step would push out of it is frozen (its Jacobian columns zeroed, at this q
+                // only) and the direction recomputed, so that the other coordinates take over its part
+                // instead of the clamp undoing it at every iteration.
+                int rankK = direction(k);
+                bool frozen = false;
+                if (settings_.respectBounds)
+                    for (int pass = 0; pass < space_->nv() && rankK > 0 && dq_.allFinite(); ++pass)
                     {
-                        A_.noalias() = J_[l] * N_;
-                        r_ = -e_[l];
-                        r_.noalias() -= J_[l] * dq_;
-                        cod_[l].setThreshold(settings_.singularThreshold);
-                        cod_[l].compute(A_);
-                        dq_.noalias() += cod_[l].solve(r_);
-                        if (l < k)
-                            N_.noalias() -= cod_[l].pseudoInverse() * A_;
-                        else
-                            rankK = static_cast<int>(cod_[l].rank());
+                        space_->blockedDirections(q, dq_, blocked_);
+                        if (blocked_.empty())
+                            break;
+                        frozen = true;
+                        for (unsigned int l = 0; l <= k; ++l)
+                            for (int i : blocked_)
+                                J_[l].col(i).setZero();
+                        rankK = direction(k);
                     }
-                }
                 if (rankK == 0 || !dq_.allFinite())
-                    return SolverStatus::Singular;
+                    return frozen ? SolverStatus::OutOfBounds : SolverStatus::Singular;
 
                 // Step length.
                 double alpha = settings_.alpha;
@@ -236,6 +231,34 @@ namespace ompl_manip
                     return SolverStatus::Diverged;
                 q = candidate_;
             }
+        }
+
+        int NewtonRaphsonSolver::direction(unsigned int k)
+        {
+            // Stack of tasks over levels 0..k (levels above k are satisfied and constrain the step
+            // through their null space).
+            int rankK = 0;
+            if (k == 0)
+                rankK = leastNormStep(J_[0], e_[0], cod_[0]);
+            else
+            {
+                dq_.setZero();
+                N_.setIdentity();
+                for (unsigned int l = 0; l <= k; ++l)
+                {
+                    A_.noalias() = J_[l] * N_;
+                    r_ = -e_[l];
+                    r_.noalias() -= J_[l] * dq_;
+                    cod_[l].setThreshold(settings_.singularThreshold);
+                    cod_[l].compute(A_);
+                    dq_.noalias() += cod_[l].solve(r_);
+                    if (l < k)
+                        N_.noalias() -= cod_[l].pseudoInverse() * A_;
+                    else
+                        rankK = static_cast<int>(cod_[l].rank());
+                }
+            }
+            return rankK;
         }
 
         int NewtonRaphsonSolver::leastNormStep(const Eigen::MatrixXd &J, const Eigen::VectorXd &e,

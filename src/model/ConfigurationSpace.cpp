@@ -510,6 +510,24 @@ namespace ompl_manip
             return t;
         }
 
+        void ConfigurationSpace::blockedDirections(ConstRef q, ConstRef v, std::vector<int> &blocked,
+                                                   double tolerance) const
+        {
+            blocked.clear();
+            for (const auto &c : components_)
+            {
+                const int nt = translationSize(c);
+                for (int i = 0; i < nt; ++i)
+                {
+                    if (c.angular && c.upper[i] - c.lower[i] >= 2.0 * pi)
+                        continue;
+                    const double x = q[c.iq + i], dx = v[c.iv + i];
+                    if ((dx > 0.0 && x >= c.upper[i] - tolerance) || (dx < 0.0 && x <= c.lower[i] + tolerance))
+                        blocked.push_back(c.iv + i);
+                }
+            }
+        }
+
         void ConfigurationSpace::enforceBounds(Ref q) const
         {
             for (const auto &c : components_)

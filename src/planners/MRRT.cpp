@@ -52,6 +52,7 @@ namespace ompl_manip
                                                 &MRRT::getConnectionAttempts, "0:1:20");
             Planner::declareParam<unsigned int>("goal_root_interval", this, &MRRT::setGoalRootInterval,
                                                 &MRRT::getGoalRootInterval, "0:10:100000");
+            Planner::declareParam<double>("state_bias", this, &MRRT::setStateBias, &MRRT::getStateBias, "0.:0.1:1.");
             Planner::declareParam<std::string>("projector", this, &MRRT::setProjector, &MRRT::getProjector,
                                                "progressive,global,hermite,pointwise");
             Planner::declareParam<std::string>("transition_weights", this, &MRRT::setTransitionWeights,
@@ -194,14 +195,41 @@ namespace ompl_manip
         MRRT::Component *MRRT::newComponent()
         {
             auto c = std::make_unique<Component>();
-            if (nnFactory_)
-                c->nn = nnFactory_();
-            else
-                c->nn.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Node *>(this));
-            c->nn->setDistanceFunction([this](const Node *a, const Node *b) { return si_->distance(a->state, b->state); });
+            c->nn = newNearestNeighbors();
             components_.push_back(std::move(c));
             progressComponents_ = components_.size();
             return components_.back().get();
+        }
+
+        std::shared_ptr<ompl::NearestNeighbors<MRRT::Node *>> MRRT::newNearestNeighbors()
+        {
+            std::shared_ptr<ompl::NearestNeighbors<Node *>> nn;
+            if (nnFactory_)
+                nn = nnFactory_();
+            else
+                nn.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Node *>(this));
+            nn->setDistanceFunction([this](const Node *a, const Node *b) { return si_->distance(a->state, b->state); });
+            return nn;
+        }
+
+        void MRRT::index(Component *c, Node *n)
+        {
+            c->nn->add(n);
+            auto &slot = c->byState[n->graphState];
+            if (!slot)
+                slot = newNearestNeighbors();
+            slot->add(n);
+        }
+
+        MRRT::Node *MRRT::selectNear(Component *c, Node *query)
+        {
+            if (stateBias_ > 0.0 && c->byState.size() > 1 && rng_.uniform01() < stateBias_)
+            {
+                auto it = c->byState.begin();
+                std::advance(it, rng_.uniformInt(0, static_cast<int>(c->byState.size()) - 1));
+                return it->second->nearest(query);
+            }
+            return c->nn->nearest(query);
         }
 
         MRRT::Node *MRRT::addNode(const Eigen::Ref<const Eigen::VectorXd> &q, int graphState, Component *component,
@@ -220,7 +248,7 @@ namespace ompl_manip
             progressNodes_ = nodes_.size();
             component->nodes.push_back(n);
             if (!hidden)
-                component->nn->add(n);
+                index(component, n);
             registerLeaves(component, n);
             // A goal region (graph::GraphGoalRegion: the robot's joints free, say) holds more than its
             // samples: a node that reaches it is a goal node, whatever component it is in.
@@ -278,7 +306,7 @@ namespace ompl_manip
                 n->component = a;
                 a->nodes.push_back(n);
                 if (!n->hidden)
-                    a->nn->add(n);
+                    index(a, n);
             }
             for (auto &kv : b->leaves)
             {
@@ -463,7 +491,7 @@ namespace ompl_manip
                         current->hidden = false;
                         current->graphState = S.destination;
                         current->state->as<graph::GraphStateSpace::StateType>()->graphState = S.destination;
-                        current->component->nn->add(current);
+                        index(current->component, current);
                     }
                 };
                 bool atDestination = false;
@@ -817,7 +845,7 @@ namespace ompl_manip
                         break;
                     if (c->nn->size() == 0)
                         continue;
-                    Node *near = c->nn->nearest(&query);
+                    Node *near = selectNear(c, &query);
                     const int t = chooseTransition(near->graphState);
                     if (t >= 0)
                     {

@@ -153,6 +153,9 @@ namespace ompl_manip
                 (levels() if none), stopping there if stopEarly; fills norms_. */
             unsigned int evaluate(const Eigen::Ref<const Eigen::VectorXd> &q, bool withJacobian, unsigned int upTo,
                                   unsigned int alreadyEvaluated, bool stopEarly);
+            /** \brief dq_: the descent direction of levels 0..k from e_ and J_; returns the rank of level k's
+                (projected) Jacobian. */
+            int direction(unsigned int k);
             /** \brief dq_ = −J† e; returns the rank of J. */
             int leastNormStep(const Eigen::MatrixXd &J, const Eigen::VectorXd &e,
                               Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> &cod);
@@ -169,6 +172,7 @@ namespace ompl_manip
             std::vector<double> norms_;
             std::vector<Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>> cod_;
             Eigen::VectorXd dq_, step_, r_, candidate_, lambda_;
+            std::vector<int> blocked_;  // velocity coordinates frozen on a bound (solve())
             Eigen::MatrixXd gram_, compact_;  // compact_: the non-zero rows of the stacked Jacobian
             Eigen::LLT<Eigen::MatrixXd> llt_;
             Eigen::MatrixXd N_, A_, stacked_;

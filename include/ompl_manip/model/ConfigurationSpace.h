@@ -158,6 +158,12 @@ namespace ompl_manip
                 within bounds (angles of revolute joints are not limited here: enforceBounds shifts them
                 by whole turns). Infinity if v leaves no bound; 0 if q is on a bound and v points out. */
             double maxStepWithinBounds(ConstRef q, ConstRef v) const;
+            /** \brief The velocity coordinates i along which q lies on a bound (within tolerance) and v
+                points out of it (v[i] beyond the bound's side): appended to `blocked`, which is cleared
+                first. Translations, and angles of revolute joints whose range is shorter than a turn
+                (one whose range holds a whole turn can leave a bound through enforceBounds' shift).
+                A Newton step freezes these coordinates (NewtonRaphsonSolver: an active set of bounds). */
+            void blockedDirections(ConstRef q, ConstRef v, std::vector<int> &blocked, double tolerance = 1e-9) const;
             /** \brief Human-readable reason why q is not in the space, or "" if it is. */
             std::string boundsViolation(ConstRef q, double tolerance = 1e-9) const;
 

@@ -203,6 +203,25 @@ namespace ompl_manip
             {
                 return goalRootInterval_;
             }
+            /** \brief Probability that an iteration extends, in each component, the node nearest to the
+                random configuration among the nodes of one graph state drawn uniformly from the states
+                the component has reached, instead of the nearest node of the whole component (the
+                thesis, Alg. 3.1). With the nearest node of the whole component, a state is extended in
+                proportion to the volume of its nodes' Voronoi cells: a state entered through a narrow
+                passage (a drawer's handle grasped, a second object picked up) keeps a handful of nodes
+                and is almost never extended; drawing the state first gives every reached state its share
+                (as HPP's manipulation planner does by extending the nearest node of every state).
+                Default 0 (the thesis); the scenarios measure it (see the README). */
+            void setStateBias(double p)
+            {
+                if (!(p >= 0.0 && p <= 1.0))
+                    throw ompl::Exception(getName() + ": state_bias must lie in [0, 1], got " + std::to_string(p));
+                stateBias_ = p;
+            }
+            double getStateBias() const
+            {
+                return stateBias_;
+            }
             /** \brief The path projector: "progressive", "global", "hermite", "pointwise". */
             void setProjector(const std::string &name);
             std::string getProjector() const;
@@ -275,12 +294,19 @@ namespace ompl_manip
             {
                 std::vector<Node *> nodes;
                 std::shared_ptr<ompl::NearestNeighbors<Node *>> nn;
+                std::map<int, std::shared_ptr<ompl::NearestNeighbors<Node *>>> byState;  // the nodes of nn by graph state
                 std::map<int, std::vector<Leaf>> leaves;  // crossing transition -> reached leaves (Def. 3.7)
                 bool hasStart{false}, hasGoal{false};
             };
 
             Node *addNode(const Eigen::Ref<const Eigen::VectorXd> &q, int graphState, Component *component, bool hidden);
             Component *newComponent();
+            std::shared_ptr<ompl::NearestNeighbors<Node *>> newNearestNeighbors();
+            /** \brief Make a visible node extensible: add it to its component's nn and byState. */
+            void index(Component *c, Node *n);
+            /** \brief The node of c to extend towards the query (its nearest, or with probability
+                stateBias_ the nearest of one reached state drawn uniformly). */
+            Node *selectNear(Component *c, Node *query);
             void registerLeaves(Component *c, Node *n);
             void addEdge(Node *from, Node *to, int transition, std::vector<Eigen::VectorXd> points);
             void merge(Component *a, Component *b);
@@ -313,6 +339,7 @@ namespace ompl_manip
             bool crossedFoliation_{true};
             unsigned int connectionAttempts_{1};
             unsigned int goalRootInterval_{200};
+            double stateBias_{0.0};
             projection::ProjectorType projector_{projection::ProjectorType::Progressive};
             std::string weightSpec_;
             std::vector<double> weights_;

@@ -109,6 +109,7 @@ set(OMPL_MANIP_SOURCES
   src/graph/ConstraintGraph.cpp
   src/graph/GraphStateSpace.cpp
   src/graph/GoalRegion.cpp
+  src/stability/NonNegativeLeastSquares.cpp
   src/spaces/ContinuousProjectedStateSpace.cpp
   src/affordance/Documentation.cpp
   src/affordance/DocumentationFrames.cpp

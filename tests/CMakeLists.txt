@@ -142,6 +142,7 @@ target_link_libraries(ompl_manip_test_planning PUBLIC ompl_manip ompl_manip_path
 ompl_manip_add_test(test_path_checker test_path_checker.cpp)
 target_link_libraries(test_path_checker PRIVATE ompl_manip_test_planning)
 # Goals given by object poses (graph/GoalRegion.h): sampling, validation, plans through OMPL.
+ompl_manip_add_test(test_stability_nnls test_stability_nnls.cpp)
 ompl_manip_add_test(test_goal_region test_goal_region.cpp)
 target_link_libraries(test_goal_region PRIVATE ompl_manip_test_planning)
 # The thesis's experiments as scenario files: the files and graphs, and (slow) one plan of each.

@@ -623,3 +623,35 @@ TEST_F(Mutations, WrongStart)
     const pc::CheckReport r2 = checker_->check(path2);
     EXPECT_FALSE(r2.goalOk) << r2.message;
 }
+
+TEST(PathCheckerArticulated, ADrawerNotHeldStaysStillTheBoxOnItMovesWithIt)
+{
+    // The drawer scenario's start, and the drawer pulled 5 cm in 5 mm steps with the box on its
+    // bottom carried along (box x = start − d, the cabinet being turned by pi). In "free" nobody
+    // holds the drawer: the checker must refuse the motion, naming the cabinet, and accept the
+    // path that keeps the drawer still. A fixed-root object's root never moves: only its links
+    // show it.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const std::string file = scenarioFile("drawer.yaml");
+    tools::ScenarioWorld world(tools::loadScenario(file));
+    const pc::World checker(file);
+    const Eigen::VectorXd start = world.start();
+    const int drawer = world.device()->joints()[static_cast<std::size_t>(world.device()->findJoint("cabinet/drawer_joint"))].iq;
+    const int box = world.device()->joints()[static_cast<std::size_t>(world.device()->findJoint("handle_box/root_joint"))].iq;
+    std::vector<pc::PathState> moved, still;
+    for (int k = 0; k <= 10; ++k)
+    {
+        Eigen::VectorXd q = start;
+        q[drawer] += 0.005 * k;
+        q[box] -= 0.005 * k;
+        moved.push_back({q, "free", "loop | free", 0});
+        still.push_back({start, "free", "loop | free", 0});
+    }
+    const pc::CheckReport bad = checker.check(moved);
+    EXPECT_FALSE(bad.ok);
+    EXPECT_NEAR(bad.leaf.max, 0.05, 1e-9) << bad.message;
+    EXPECT_NE(bad.leaf.what.find("cabinet (not held)"), std::string::npos) << bad.leaf.what;
+    EXPECT_EQ(bad.residuals.at("placement").firstViolation, -1) << bad.message;  // the box still rests on it
+    const pc::CheckReport good = checker.check(still);
+    EXPECT_EQ(good.leaf.max, 0.0) << good.message;
+}

@@ -45,13 +45,13 @@ planners:
   # transition_weights: the releases onto the (unreachable) table are never tried: the placard is
   # kept in hand, as in the thesis.
   - {name: MRRT_waypoint, type: MRRT, graph: waypoint,
-     parameters: {local_targets: 1, range: 0.5,
+     parameters: {local_targets: 1, range: 0.5, state_bias: 1,
                   transition_weights: "dual_arm/right_gripper < placard/upper=0;dual_arm/right_gripper < placard/upper (cf)=0;dual_arm/left_gripper < placard/lower=0;dual_arm/left_gripper < placard/lower (cf)=0;dual_arm/right_gripper < placard/lower=0;dual_arm/right_gripper < placard/lower (cf)=0;dual_arm/left_gripper < placard/upper=0;dual_arm/left_gripper < placard/upper (cf)=0"}}
   - {name: MRRT_states, type: MRRT, graph: states,
-     parameters: {local_targets: 1, range: 0.5,
+     parameters: {local_targets: 1, range: 0.5, state_bias: 1,
                   transition_weights: "dual_arm/right_gripper < placard/upper | 43=0;dual_arm/right_gripper < placard/upper | 43 (cf)=0;dual_arm/left_gripper < placard/lower | 43=0;dual_arm/left_gripper < placard/lower | 43 (cf)=0;dual_arm/right_gripper < placard/lower | 43=0;dual_arm/right_gripper < placard/lower | 43 (cf)=0;dual_arm/left_gripper < placard/upper | 43=0;dual_arm/left_gripper < placard/upper | 43 (cf)=0"}}
   - {name: MRRT_none, type: MRRT, graph: none,
-     parameters: {local_targets: 1, range: 0.5,
+     parameters: {local_targets: 1, range: 0.5, state_bias: 1,
                   transition_weights: "dual_arm/right_gripper < placard/upper=0;dual_arm/right_gripper < placard/upper (cf)=0;dual_arm/left_gripper < placard/lower=0;dual_arm/left_gripper < placard/lower (cf)=0;dual_arm/right_gripper < placard/lower=0;dual_arm/right_gripper < placard/lower (cf)=0;dual_arm/left_gripper < placard/upper=0;dual_arm/left_gripper < placard/upper (cf)=0"}}
   - {name: RRTConnect_none, type: RRTConnect, graph: none}
 time_limit: 60

@@ -48,9 +48,9 @@ goal:
     box_a: {xyz: [0.52, -0.1, 0.802], rpy: [0, 0, 0]}
     box_b: {xyz: [0.52, 0.1, 0.802], rpy: [0, 0, 0]}
 planners:
-  - {name: MRRT_waypoint, type: MRRT, graph: waypoint, parameters: {local_targets: 1, range: 0.35}}
-  - {name: MRRT_states, type: MRRT, graph: states, parameters: {local_targets: 1, range: 0.35}}
-  - {name: MRRT_none, type: MRRT, graph: none, parameters: {local_targets: 1, range: 0.35}}
+  - {name: MRRT_waypoint, type: MRRT, graph: waypoint, parameters: {local_targets: 1, range: 0.35, state_bias: 0}}
+  - {name: MRRT_states, type: MRRT, graph: states, parameters: {local_targets: 1, range: 0.35, state_bias: 0}}
+  - {name: MRRT_none, type: MRRT, graph: none, parameters: {local_targets: 1, range: 0.35, state_bias: 0}}
   - {name: RRTConnect_none, type: RRTConnect, graph: none}
 time_limit: 60
 runs: 20

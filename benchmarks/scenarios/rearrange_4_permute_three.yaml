@@ -54,9 +54,9 @@ goal:
     box_b: {xyz: [0.56, 0.0, 0.802], rpy: [0, 0, 0]}
     box_c: {xyz: [0.42, -0.12, 0.802], rpy: [0, 0, 0]}
 planners:
-  - {name: MRRT_waypoint, type: MRRT, graph: waypoint, parameters: {local_targets: 1, range: 0.35}}
-  - {name: MRRT_states, type: MRRT, graph: states, parameters: {local_targets: 1, range: 0.35}}
-  - {name: MRRT_none, type: MRRT, graph: none, parameters: {local_targets: 1, range: 0.35}}
+  - {name: MRRT_waypoint, type: MRRT, graph: waypoint, parameters: {local_targets: 1, range: 0.35, state_bias: 1}}
+  - {name: MRRT_states, type: MRRT, graph: states, parameters: {local_targets: 1, range: 0.35, state_bias: 1}}
+  - {name: MRRT_none, type: MRRT, graph: none, parameters: {local_targets: 1, range: 0.35, state_bias: 1}}
   - {name: RRTConnect_none, type: RRTConnect, graph: none}
 time_limit: 60
 runs: 20

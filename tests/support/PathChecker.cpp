@@ -1644,23 +1644,51 @@ namespace path_checker
                 s.firstViolation = index;
         };
         const std::vector<std::string> objects = this->objects();
-        // Leaf invariance: per object, who holds it ("" = nobody) and the reference relative pose.
+        // Leaf invariance: per object, who holds it ("" = nobody) and the reference relative poses of
+        // its links. Held: the link of the handle rigidly in the gripper, and, for a free object (a
+        // floating or planar root), every other link rigidly with it; the joints between a fixed
+        // root and the handle's link are the mechanism the hand moves (a drawer). Not held: every
+        // link still, relative to the link it rests on for a free object, in the world for a fixed
+        // one (a drawer not held does not move).
         struct Hold
         {
             std::string gripper, handle;  // who holds it, by which handle ("" = nobody)
             int support{-1};
-            Pose reference{Pose::Identity()};
+            std::vector<Pose> reference;
             bool started{false};
         };
         std::map<std::string, Hold> hold;
+        std::map<std::string, std::vector<int>> modelLinks;
+        for (std::size_t l = 0; l < w.links.size(); ++l)
+            modelLinks[w.links[l].model].push_back(static_cast<int>(l));
         auto relative = [&](const std::vector<Pose> &poses, const std::string &object, const Hold &h) {
-            const ModelInfo *m = w.findModel(object);
-            const Pose &root = poses[static_cast<std::size_t>(m->rootLink >= 0 ? m->rootLink : 0)];
+            const std::vector<int> &L = modelLinks[object];
+            std::vector<Pose> out;
+            out.reserve(L.size());
             if (!h.gripper.empty())
-                return Pose(framePose(poses, h.gripper).inverse() * root);
-            if (h.support >= 0)
-                return Pose(poses[static_cast<std::size_t>(h.support)].inverse() * root);
-            return root;
+            {
+                const FrameInfo *hf = w.findFrame(w.handles, h.handle);
+                const int handleLink = hf ? hf->link : -1;
+                const Pose G = framePose(poses, h.gripper);
+                const Pose &H = poses[static_cast<std::size_t>(handleLink >= 0 ? handleLink : L.front())];
+                out.push_back(Pose(G.inverse() * H));
+                if (placeable(object))
+                    for (int l : L)
+                        out.push_back(Pose(H.inverse() * poses[static_cast<std::size_t>(l)]));
+                return out;
+            }
+            const Pose S = h.support >= 0 ? poses[static_cast<std::size_t>(h.support)] : Pose::Identity();
+            for (int l : L)
+                out.push_back(Pose(S.inverse() * poses[static_cast<std::size_t>(l)]));
+            return out;
+        };
+        auto deviation = [&](const std::vector<Pose> &a, const std::vector<Pose> &b) {
+            if (a.size() != b.size())
+                return std::numeric_limits<double>::infinity();
+            double d = 0.0;
+            for (std::size_t k = 0; k < a.size(); ++k)
+                d = std::max(d, poseDistance(a[k], b[k]));
+            return d;
         };
         std::map<std::string, StateSpec> specs;
         std::vector<Pose> previous;
@@ -1764,13 +1792,13 @@ namespace path_checker
                     h.gripper = gripper;
                     h.handle = handle;
                     h.support = -1;
-                    if (gripper.empty())
+                    if (gripper.empty() && placeable(o))
                         w.placementResidual(*reference, o, false, &h.support);
                     h.reference = relative(*reference, o, h);
                     h.started = true;
                 }
                 const std::string what = o + (h.gripper.empty() ? " (not held)" : " (held by " + h.gripper + ")");
-                note(r.leaf, poseDistance(h.reference, relative(poses, o, h)), index, tol.leaf, what);
+                note(r.leaf, deviation(h.reference, relative(poses, o, h)), index, tol.leaf, what);
                 if (switchError > 0.0)
                     note(r.leaf, switchError, index, tol.leaf, what + ", status changed away from any intersection");
             }

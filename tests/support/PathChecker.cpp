@@ -1353,8 +1353,15 @@ namespace path_checker
         }
 
         /** Largest error of q against an endpoint (joints by name, objects by pose or grasp). */
-        double endpointError(const Eigen::VectorXd &q, const Endpoint &e, std::string *what) const
+        /** The largest difference between q and the endpoint's joints and object poses; `graspError`
+            (if given) receives the largest residual of the grasps the endpoint names, which is a state
+            constraint like any other grasp (held to the solver's tolerance, checked with the residual
+            tolerance), not a value the endpoint gives. */
+        double endpointError(const Eigen::VectorXd &q, const Endpoint &e, std::string *what,
+                             double *graspError = nullptr) const
         {
+            if (graspError)
+                *graspError = 0.0;
             const std::vector<Pose> poses = fk(q);
             double worst = 0.0;
             auto note = [&](double err, const std::string &name) {
@@ -1386,7 +1393,11 @@ namespace path_checker
                 {
                     const FrameInfo &g = *findFrame(grippers, kv.second.gripper), &h = *findFrame(handles, kv.second.handle);
                     const Pose handleInRoot = root.inverse() * frame(poses, h);
-                    note(poseDistance(frame(poses, g) * handleInRoot.inverse(), root), "object " + kv.first + " (grasp)");
+                    const double eg = poseDistance(frame(poses, g) * handleInRoot.inverse(), root);
+                    if (graspError)
+                        *graspError = std::max(*graspError, eg);
+                    else
+                        note(eg, "object " + kv.first + " (grasp)");
                 }
             }
             return worst;
@@ -1846,19 +1857,24 @@ namespace path_checker
         r.startError = w.endpointError(path.front().q, w.start, &startWhat);
         r.startOk = r.startError <= tol.endpoint;
         r.goalError = std::numeric_limits<double>::infinity();
+        bool goalGraspOk = w.goals.empty();
         for (const auto &g : w.goals)
         {
             std::string what;
-            const double e = w.endpointError(path.back().q, g, &what);
+            double graspError = 0.0;
+            const double e = w.endpointError(path.back().q, g, &what, &graspError);
             if (e < r.goalError)
             {
                 r.goalError = e;
                 goalWhat = what;
+                goalGraspOk = graspError <= tol.residual;
+                if (!goalGraspOk)
+                    goalWhat += ", its grasp's residual " + number(graspError);
             }
         }
         if (w.goals.empty())
             r.goalError = 0.0;
-        r.goalOk = r.goalError <= tol.endpoint;
+        r.goalOk = r.goalError <= tol.endpoint && goalGraspOk;
 
         // The verdict and the message.
         auto label = [&](int i) {

@@ -110,6 +110,7 @@ set(OMPL_MANIP_SOURCES
   src/graph/GraphStateSpace.cpp
   src/graph/GoalRegion.cpp
   src/stability/NonNegativeLeastSquares.cpp
+  src/stability/StabilityFunctions.cpp
   src/spaces/ContinuousProjectedStateSpace.cpp
   src/affordance/Documentation.cpp
   src/affordance/DocumentationFrames.cpp

@@ -14,3 +14,4 @@ ompl_manip_add_benchmark(bench_constrained_planning bench_constrained_planning.c
   problems/ChainMazeProblems.cpp)
 ompl_manip_add_benchmark(bench_path_projection bench_path_projection.cpp)
 ompl_manip_add_benchmark(bench_mrrt bench_mrrt.cpp)
+ompl_manip_add_benchmark(bench_stability bench_stability.cpp)

@@ -303,3 +303,43 @@ TEST(DocumentationFrames, ProgrammaticDocumentationsAreCheckedToo)
     c.clearance = -0.1;
     EXPECT_THAT(framesError("ball", withContact("ball.srdf", c)), HasSubstr("clearance -0.1"));
 }
+
+/* --------------------------------------------------------------------------- robot contacts */
+
+TEST(DocumentationContact, RobotContactErrorsNameFileElementAndValue)
+{
+    // A sole: four points under a foot, outward normal -z (clockwise seen from above).
+    const std::string sole = "<point>0.1 0.05 0  0.1 -0.05 0  -0.1 -0.05 0  -0.1 0.05 0</point>";
+    auto foot = [&](const std::string &link, const std::string &body) {
+        return robot("  <contact name=\"left_foot\" clearance=\"0.03\"><link name=\"" + link + "\"/>" + body +
+                     "</contact>\n");
+    };
+    // Accepted: the sole with its normal stated (any length).
+    EXPECT_NO_THROW(parseDocumentationString(foot("foot", sole + "<normal xyz=\"0 0 -2\"/>"), SOURCE));
+    const Documentation ok = parseDocumentationString(foot("foot", sole), SOURCE);
+    ASSERT_EQ(ok.contacts.size(), 1u);
+    EXPECT_LE((ok.contacts[0].normal() - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
+    // Unknown link (the parser is given the URDF's links).
+    EXPECT_THAT(documentationError([&] { parseDocumentationString(foot("toe", sole), SOURCE, {"foot", "shin"}); }),
+                AllOf(HasSubstr(SOURCE), HasSubstr("<contact name=\"left_foot\">"), HasSubstr("\"toe\""),
+                      HasSubstr("not a link")));
+    // No point, or fewer than three.
+    EXPECT_THAT(errorOf(foot("foot", "")), AllOf(HasSubstr("<contact name=\"left_foot\">"), HasSubstr("<point>")));
+    EXPECT_THAT(errorOf(foot("foot", "<point></point>")),
+                AllOf(HasSubstr("<contact name=\"left_foot\"> <point>"), HasSubstr("0 vertices")));
+    EXPECT_THAT(errorOf(foot("foot", "<point>0 0 0  1 0 0</point>")),
+                AllOf(HasSubstr("2 vertices"), HasSubstr("at least 3")));
+    // Bad normals: reversed (the vertex order says -z), oblique, zero, malformed, missing xyz.
+    EXPECT_THAT(errorOf(foot("foot", sole + "<normal xyz=\"0 0 1\"/>")),
+                AllOf(HasSubstr(SOURCE), HasSubstr("<contact name=\"left_foot\"> <normal>"), HasSubstr("\"0 0 1\""),
+                      HasSubstr("(0 0 -1)"), HasSubstr("reverse the vertex order")));
+    EXPECT_THAT(errorOf(foot("foot", sole + "<normal xyz=\"0 0.1 -1\"/>")),
+                AllOf(HasSubstr("\"0 0.1 -1\""), HasSubstr("not the outward normal"),
+                      testing::Not(HasSubstr("reverse"))));
+    EXPECT_THAT(errorOf(foot("foot", sole + "<normal xyz=\"0 0 0\"/>")),
+                AllOf(HasSubstr("<normal>"), HasSubstr("\"0 0 0\""), HasSubstr("zero vector")));
+    EXPECT_THAT(errorOf(foot("foot", sole + "<normal xyz=\"0 0\"/>")), AllOf(HasSubstr("<normal>"), HasSubstr("3 numbers")));
+    EXPECT_THAT(errorOf(foot("foot", sole + "<normal/>")), AllOf(HasSubstr("<normal>"), HasSubstr("\"xyz\"")));
+    EXPECT_THAT(errorOf(foot("foot", sole + "<normal xyz=\"0 0 -1\"/><normal xyz=\"0 0 -1\"/>")),
+                HasSubstr("more than one <normal>"));
+}

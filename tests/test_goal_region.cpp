@@ -22,9 +22,12 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
+
+#include <unistd.h>
 
 using namespace ompl_manip;
 namespace pc = path_checker;
@@ -60,10 +63,12 @@ namespace
         return text;
     }
 
-    /** A scenario file in the test's working directory (the checker reads files). */
+    /** A scenario file in the system's temporary directory (the checker reads files; the name
+        carries the process id so that parallel runs do not share it). */
     std::string writeScenario(const std::string &name, const std::string &text)
     {
-        const std::string file = name + ".yaml";
+        const std::string file = (std::filesystem::temp_directory_path() /
+                                  (name + "_" + std::to_string(::getpid()) + ".yaml")).string();
         std::ofstream(file) << text;
         return file;
     }

@@ -372,6 +372,30 @@ namespace ompl_manip
                     {
                         throw DocumentationError(std::string(error.what()) + " (line " + std::to_string(line) + ")");
                     }
+                    // An optional <normal xyz="..."/> states the outward normal: it must agree with the
+                    // vertex order (a wrong order would turn a foot's sole, or a support, inside out).
+                    if (const tinyxml2::XMLElement *normal = uniqueChild(e, element, "normal", false))
+                    {
+                        const std::string where = element + " <normal>";
+                        if (!normal->Attribute("xyz"))
+                            fail(normal, where, "missing required attribute \"xyz\"");
+                        const Eigen::Vector3d n = triple(normal, where, "xyz");
+                        const std::string text = normal->Attribute("xyz");
+                        if (!(n.norm() > 1e-9))
+                            fail(normal, where, "xyz \"" + text + "\" is not a direction (zero vector)");
+                        const Eigen::Vector3d winding = c.normal();
+                        const double cosine = n.normalized().dot(winding);
+                        if (cosine < 1.0 - 1e-6)
+                        {
+                            std::ostringstream w;
+                            w << formatNumber(winding.x()) << " " << formatNumber(winding.y()) << " "
+                              << formatNumber(winding.z());
+                            fail(normal, where,
+                                 "xyz \"" + text + "\" is not the outward normal of the vertices, which wind about (" +
+                                     w.str() + ")" +
+                                     (cosine < -1.0 + 1e-6 ? ": reverse the vertex order" : ""));
+                        }
+                    }
                     return c;
                 }
 

@@ -40,17 +40,44 @@ namespace ompl_manip
             throw std::invalid_argument("guidance \"" + name + "\" is not one of none, states, waypoint");
         }
 
+        const char *stabilityCriterionName(StabilityCriterion criterion)
+        {
+            switch (criterion)
+            {
+                case StabilityCriterion::None:
+                    return "none";
+                case StabilityCriterion::CenterOfMass:
+                    return "com";
+                case StabilityCriterion::StaticEquilibrium:
+                    return "static_equilibrium";
+            }
+            return "?";
+        }
+
+        StabilityCriterion stabilityCriterionFromName(const std::string &name)
+        {
+            if (name == "none")
+                return StabilityCriterion::None;
+            if (name == "com")
+                return StabilityCriterion::CenterOfMass;
+            if (name == "static_equilibrium")
+                return StabilityCriterion::StaticEquilibrium;
+            throw std::invalid_argument("stability criterion \"" + name + "\" is not one of none, com, static_equilibrium");
+        }
+
         namespace
         {
             using constraints::ConstraintConstPtr;
             using constraints::ConstraintSet;
             using ConstraintList = std::vector<ConstraintConstPtr>;
 
-            ConstraintSet setOf(const ConstraintList &list)
+            ConstraintSet setOf(const ConstraintList &list, const ConstraintList &levelOne = {})
             {
                 ConstraintSet s;
                 for (const auto &c : list)
                     s.add(c, 0);
+                for (const auto &c : levelOne)
+                    s.add(c, 1);
                 return s;
             }
 
@@ -108,8 +135,21 @@ namespace ompl_manip
                 handles_.push_back({name, modelName, frames.handles[i], h.clearance, h.type});
                 handleNames_.push_back(name);
             }
-            auto &polygons = contacts_[modelName];
-            polygons.insert(polygons.end(), frames.contacts.begin(), frames.contacts.end());
+            const int root = device_->findJoint(modelName + "/root_joint");
+            const bool freeRoot = root >= 0 && (device_->joints()[static_cast<std::size_t>(root)].type == model::JointType::Floating ||
+                                                device_->joints()[static_cast<std::size_t>(root)].type == model::JointType::Planar);
+            if (freeRoot && doc.handles.empty() && !doc.contacts.empty())
+            {
+                // A standing robot: its contacts are where it touches the environment, not supports.
+                for (std::size_t i = 0; i < doc.contacts.size(); ++i)
+                    stance_.push_back({modelName + "/" + doc.contacts[i].name, modelName, frames.contacts[i],
+                                       contactPoints(*device_, modelName, doc.contacts[i])});
+            }
+            else
+            {
+                auto &polygons = contacts_[modelName];
+                polygons.insert(polygons.end(), frames.contacts.begin(), frames.contacts.end());
+            }
             documentation_[modelName] = doc;
         }
 
@@ -198,6 +238,105 @@ namespace ompl_manip
             return name.empty() ? "free" : name;
         }
 
+        bool GraphFactory::standing(const std::string &modelName) const
+        {
+            for (const auto &c : stance_)
+                if (c.model == modelName)
+                    return true;
+            return false;
+        }
+
+        std::vector<std::string> GraphFactory::stanceContacts() const
+        {
+            std::vector<std::string> out;
+            for (const auto &c : stance_)
+                out.push_back(c.name);
+            return out;
+        }
+
+        constraints::ConstraintPtr GraphFactory::stabilityConstraint(const std::vector<std::string> &contacts,
+                                                                     StabilityCriterion criterion) const
+        {
+            if (contacts.empty())
+                throw std::invalid_argument("GraphFactory::stabilityConstraint: no contact");
+            std::vector<const StanceEntry *> entries;
+            for (const auto &name : contacts)
+            {
+                const auto it = std::find_if(stance_.begin(), stance_.end(), [&](const StanceEntry &e) { return e.name == name; });
+                if (it == stance_.end())
+                    throw std::invalid_argument("GraphFactory: \"" + name + "\" is not a contact of a standing robot");
+                if (!entries.empty() && it->model != entries.front()->model)
+                    throw std::invalid_argument("GraphFactory: contacts \"" + entries.front()->name + "\" and \"" + name +
+                                                "\" are on two robots");
+                entries.push_back(&*it);
+            }
+            const std::string robot = entries.front()->model;
+            const int root = device_->joints()[static_cast<std::size_t>(device_->jointIndex(robot + "/root_joint"))].childLink;
+            std::string label;
+            std::vector<stability::ContactPoint> points;
+            for (const StanceEntry *e : entries)
+            {
+                label += (label.empty() ? "" : ", ") + e->name;
+                points.insert(points.end(), e->points.begin(), e->points.end());
+            }
+            switch (criterion)
+            {
+                case StabilityCriterion::None:
+                    return nullptr;
+                case StabilityCriterion::CenterOfMass:
+                    if (entries.size() == 2)
+                        return std::make_shared<constraints::Constraint>(
+                            std::make_shared<stability::ComAboveLine>("com above line | " + label, device_, root,
+                                                                      entries[0]->points, entries[1]->points),
+                            std::vector<bool>{}, stability::comAboveLineComparisons());
+                    return std::make_shared<constraints::Constraint>(
+                        std::make_shared<stability::ComAboveCenter>("com above centre | " + label, device_, root, points));
+                case StabilityCriterion::StaticEquilibrium:
+                    return std::make_shared<constraints::Constraint>(
+                        std::make_shared<stability::StaticEquilibrium>("static equilibrium | " + label, device_, root, points));
+            }
+            return nullptr;
+        }
+
+        std::string GraphFactory::stateName(const std::vector<std::pair<std::string, std::string>> &grasps,
+                                            const std::vector<std::string> &stance) const
+        {
+            const std::string base = stateName(grasps);
+            if (stance_.empty())
+            {
+                if (!stance.empty())
+                    throw std::invalid_argument("GraphFactory: a stance (\"" + stance.front() +
+                                                "\", ...) is given but no model stands on contacts");
+                return base;
+            }
+            std::vector<bool> in(stance_.size(), false);
+            for (const auto &name : stance)
+            {
+                const auto it = std::find_if(stance_.begin(), stance_.end(), [&](const StanceEntry &e) { return e.name == name; });
+                if (it == stance_.end())
+                    throw std::invalid_argument("GraphFactory: unknown stance contact \"" + name + "\"");
+                auto k = static_cast<std::size_t>(it - stance_.begin());
+                if (in[k])
+                    throw std::invalid_argument("GraphFactory: stance contact \"" + name + "\" is given twice");
+                in[k] = true;
+            }
+            std::string contacts;
+            std::set<std::string> standingModels, touching;
+            for (std::size_t k = 0; k < stance_.size(); ++k)
+            {
+                standingModels.insert(stance_[k].model);
+                if (in[k])
+                {
+                    contacts += (contacts.empty() ? "" : ", ") + stance_[k].name;
+                    touching.insert(stance_[k].model);
+                }
+            }
+            for (const auto &m : standingModels)
+                if (!touching.count(m))
+                    throw std::invalid_argument("GraphFactory: the stance gives no contact of the standing robot '" + m + "'");
+            return base + " @ " + contacts;
+        }
+
         bool GraphFactory::placeable(const std::string &object) const
         {
             const int j = device_->findJoint(object + "/root_joint");
@@ -266,8 +405,11 @@ namespace ompl_manip
             {
                 std::string name;
                 std::vector<int> handleOf;  ///< per gripper: the handle it holds, -1 if none
+                std::vector<bool> stance;   ///< per stance contact: whether it touches
                 int grasps{0};
+                int contacts{0};
                 ConstraintList validation, parametrization;
+                ConstraintList stability;  ///< at level 1, below the contacts (Sec. 2.3.2)
                 bool waypoint{false};
             };
 
@@ -316,12 +458,89 @@ namespace ompl_manip
                         grasp[{g, h}] = graspConstraints(grippers_[g].name, handles_[h].name);
             auto pairName = [&](std::size_t g, std::size_t h) { return grippers_[g].name + " > " + handles_[h].name; };
 
+            // Stance contacts: each placed on the environment's surfaces (the models with a fixed root).
+            const std::size_t nC = stance_.size();
+            if (nC > 16)
+                throw std::invalid_argument("GraphFactory: " + std::to_string(nC) +
+                                            " stance contacts; at most 16 (the stances are every subset)");
+            std::vector<PlacementConstraints> stancePlacement(nC);
+            std::vector<std::string> robots;
+            std::vector<std::size_t> robotOf(nC);
+            if (nC > 0)
+            {
+                std::vector<ContactPolygon> ground;
+                for (const auto &m : contacts_)
+                    if (!placeable(m.first))
+                        ground.insert(ground.end(), m.second.begin(), m.second.end());
+                for (std::size_t c = 0; c < nC; ++c)
+                {
+                    if (ground.empty())
+                        throw std::invalid_argument("GraphFactory: standing robot '" + stance_[c].model +
+                                                    "' has nothing to stand on: no model with a fixed root documents a "
+                                                    "contact surface");
+                    stancePlacement[c] = makePlacementConstraints(device_, stance_[c].name, {stance_[c].polygon}, ground,
+                                                                  options.placementMargin);
+                    auto r = std::find(robots.begin(), robots.end(), stance_[c].model);
+                    if (r == robots.end())
+                        r = robots.insert(robots.end(), stance_[c].model);
+                    robotOf[c] = static_cast<std::size_t>(r - robots.begin());
+                }
+            }
+            // Every subset of the stance contacts with at least one contact per standing robot (the
+            // single empty stance without standing robots), by decreasing number of contacts.
+            std::vector<std::vector<bool>> stances;
+            for (unsigned long mask = 0; mask < (1ul << nC); ++mask)
+            {
+                std::vector<bool> in(nC, false);
+                std::vector<bool> touches(robots.size(), false);
+                for (std::size_t c = 0; c < nC; ++c)
+                    if (mask & (1ul << c))
+                    {
+                        in[c] = true;
+                        touches[robotOf[c]] = true;
+                    }
+                if (std::find(touches.begin(), touches.end(), false) == touches.end())
+                    stances.push_back(in);
+            }
+            std::stable_sort(stances.begin(), stances.end(), [](const std::vector<bool> &a, const std::vector<bool> &b) {
+                return std::count(a.begin(), a.end(), true) > std::count(b.begin(), b.end(), true);
+            });
+            // One stability constraint per robot and set of touching contacts, shared.
+            std::map<std::vector<bool>, ConstraintList> stabilityOf;
+            auto stabilityList = [&](const std::vector<bool> &in) {
+                auto it = stabilityOf.find(in);
+                if (it != stabilityOf.end())
+                    return it->second;
+                ConstraintList list;
+                for (std::size_t r = 0; r < robots.size(); ++r)
+                {
+                    std::vector<std::string> names;
+                    for (std::size_t c = 0; c < nC; ++c)
+                        if (in[c] && robotOf[c] == r)
+                            names.push_back(stance_[c].name);
+                    if (auto k = stabilityConstraint(names, options.stability))
+                        list.push_back(k);
+                }
+                stabilityOf[in] = list;
+                return list;
+            };
+            auto stanceSuffix = [&](const std::vector<bool> &in) {
+                if (nC == 0)
+                    return std::string();
+                std::string out;
+                for (std::size_t c = 0; c < nC; ++c)
+                    if (in[c])
+                        out += (out.empty() ? "" : ", ") + stance_[c].name;
+                return " @ " + out;
+            };
+
             // Alg. 4.1: every allowed injective mapping, by increasing number of grasps.
             std::vector<StateInfo> states;
-            std::map<std::vector<int>, std::size_t> stateIndex;
-            auto makeState = [&](const std::vector<int> &handleOf) {  // Alg. 4.2
+            std::map<std::pair<std::vector<int>, std::vector<bool>>, std::size_t> stateIndex;
+            auto makeState = [&](const std::vector<int> &handleOf, const std::vector<bool> &stance) {  // Alg. 4.2
                 StateInfo s;
                 s.handleOf = handleOf;
+                s.stance = stance;
                 std::set<std::string> held;
                 for (std::size_t g = 0; g < nG; ++g)
                     if (handleOf[g] >= 0)
@@ -337,6 +556,7 @@ namespace ompl_manip
                     }
                 if (s.grasps == 0)
                     s.name = "free";
+                s.name += stanceSuffix(stance);
                 for (const auto &o : objectInfo)
                     if (!held.count(o.first))
                     {
@@ -344,7 +564,16 @@ namespace ompl_manip
                         s.validation.insert(s.validation.end(), v.begin(), v.end());
                         s.parametrization.insert(s.parametrization.end(), p.begin(), p.end());
                     }
-                stateIndex[handleOf] = states.size();
+                for (std::size_t c = 0; c < nC; ++c)
+                    if (stance[c])
+                    {
+                        ++s.contacts;
+                        s.validation.push_back(stancePlacement[c].placement);
+                        s.parametrization.push_back(stancePlacement[c].parametrization);
+                    }
+                if (nC > 0)
+                    s.stability = stabilityList(stance);
+                stateIndex[{handleOf, stance}] = states.size();
                 states.push_back(std::move(s));
             };
             for (std::size_t k = 0; k <= std::min(nG, nH); ++k)
@@ -364,7 +593,8 @@ namespace ompl_manip
                     std::function<void(std::size_t)> assign = [&](std::size_t i) {
                         if (i == chosen.size())
                         {
-                            makeState(handleOf);
+                            for (const auto &stance : stances)
+                                makeState(handleOf, stance);
                             return;
                         }
                         const std::size_t g = chosen[i];
@@ -405,14 +635,14 @@ namespace ompl_manip
                         continue;
                     std::vector<int> f0 = s1.handleOf;
                     f0[g] = -1;
-                    const auto it0 = stateIndex.find(f0);
+                    const auto it0 = stateIndex.find({f0, s1.stance});
                     if (it0 == stateIndex.end())
                         continue;  // the smaller mapping is forbidden by the rules
                     const StateInfo &s0 = states[it0->second];
                     const auto h = static_cast<std::size_t>(s1.handleOf[g]);
                     const std::string pair = pairName(g, h);
                     const std::string release = grippers_[g].name + " < " + handles_[h].name;
-                    const std::string context = s0.grasps ? " : " + s0.name : "";
+                    const std::string context = s0.grasps || nC > 0 ? " : " + s0.name : "";
                     const std::string forward = pair + context, backward = release + context;
                     const double w = options.transitionWeight;
                     const GraspConstraints &gc = grasp.at({g, h});
@@ -471,7 +701,9 @@ namespace ompl_manip
                         StateInfo w;
                         w.name = pair + " | " + suffix + context;
                         w.grasps = s0.grasps + (suffix == "pregrasp" ? 0 : 1);
+                        w.contacts = s0.contacts;
                         w.validation = std::move(validation);
+                        w.stability = s0.stability;  // the same stance as S0 and S1
                         w.waypoint = !asStates;
                         waypointStates.push_back(w);
                         return w.name;
@@ -539,20 +771,106 @@ namespace ompl_manip
                     }
                 }
 
+            // Stance transitions: lift a contact c from S1 to S0 = S1 minus c, land it back (same grasps).
+            for (const auto &s1 : states)
+                for (std::size_t c = 0; c < nC; ++c)
+                {
+                    if (!s1.stance[c])
+                        continue;
+                    std::vector<bool> in0 = s1.stance;
+                    in0[c] = false;
+                    const auto it0 = stateIndex.find({s1.handleOf, in0});
+                    if (it0 == stateIndex.end())
+                        continue;  // c is its robot's last contact
+                    const StateInfo &s0 = states[it0->second];
+                    const std::string contact = stance_[c].name, context = " : " + s0.name;
+                    const std::string lift = contact + " lift" + context, land = contact + " land" + context;
+                    const double w = options.transitionWeight;
+                    const ConstraintList where{stancePlacement[c].parametrization};
+                    const std::string foliation = "foliation | stance " + contact + " | " + s1.name;
+                    const bool cross = options.crossedFoliation && !without(where, s0.parametrization).empty();
+                    auto addFoliation = [&]() {
+                        for (const auto &f : foliations)
+                            if (f.name == foliation)
+                                return;
+                        foliations.push_back({foliation, s1.name, s1.name, s1.name, where, 0.0});
+                    };
+                    if (options.guidance == Guidance::None)
+                    {
+                        transitions.push_back({lift, s1.name, s0.name, s1.name, s1.parametrization, w});
+                        transitions.push_back({land, s0.name, s1.name, s0.name, s0.parametrization, w});
+                        if (cross)
+                        {
+                            addFoliation();
+                            crossed.push_back({land + " (cf)", {land, foliation}});
+                        }
+                        continue;
+                    }
+                    // Way-points: both contacts down and stable on S0's; c at its pre-placement distance.
+                    StateInfo intersec, presupport;
+                    intersec.name = contact + " | intersec" + context;
+                    intersec.handleOf = s1.handleOf;
+                    intersec.grasps = s1.grasps;
+                    intersec.contacts = s1.contacts;
+                    intersec.validation = s1.validation;
+                    intersec.stability = s0.stability;
+                    intersec.waypoint = !asStates;
+                    presupport.name = contact + " | presupport" + context;
+                    presupport.handleOf = s0.handleOf;
+                    presupport.grasps = s0.grasps;
+                    presupport.contacts = s0.contacts;
+                    presupport.validation = s0.validation;
+                    presupport.validation.push_back(stancePlacement[c].preplacement);
+                    presupport.stability = s0.stability;
+                    presupport.waypoint = !asStates;
+                    waypointStates.push_back(intersec);
+                    waypointStates.push_back(presupport);
+                    const ConstraintList kept = join({&s0.parametrization, &where});
+                    auto step = [&](const std::string &base, const std::string &suffix, const std::string &from,
+                                    const std::string &to, const std::string &in, const ConstraintList &param) {
+                        const std::string name = contact + " " + base + " | " + suffix + context;
+                        transitions.push_back({name, from, to, in, param, w});
+                        return name;
+                    };
+                    const std::vector<std::string> up = {
+                        step("lift", "01", s1.name, intersec.name, s1.name, s1.parametrization),
+                        step("lift", "12", intersec.name, presupport.name, s0.name, kept),
+                        step("lift", "23", presupport.name, s0.name, s0.name, s0.parametrization)};
+                    const std::vector<std::string> down = {
+                        step("land", "32", s0.name, presupport.name, s0.name, s0.parametrization),
+                        step("land", "21", presupport.name, intersec.name, s0.name, kept),
+                        step("land", "10", intersec.name, s1.name, s1.name, s1.parametrization)};
+                    std::vector<std::string> downCrossed = down;
+                    if (cross)
+                    {
+                        addFoliation();
+                        downCrossed.front() = down.front() + " (cf)";
+                        crossed.push_back({downCrossed.front(), {down.front(), foliation}});
+                    }
+                    if (!asStates)
+                    {
+                        waypoints.push_back({lift, up});
+                        waypoints.push_back({land, down});
+                        if (cross)
+                            waypoints.push_back({land + " (cf)", downCrossed});
+                    }
+                }
+
             // Register states by decreasing number of grasps, way-point states before the state they
-            // are included in (Sec. 3.1.1: the first added wins).
+            // are included in (Sec. 3.1.1: the first added wins); among equal grasps, by decreasing
+            // number of stance contacts (both feet down before one).
             std::vector<const StateInfo *> order;
             for (const auto &w : waypointStates)
                 order.push_back(&w);
             for (const auto &s : states)
                 order.push_back(&s);
             std::stable_sort(order.begin(), order.end(), [](const StateInfo *a, const StateInfo *b) {
-                return a->grasps > b->grasps;
+                return a->grasps != b->grasps ? a->grasps > b->grasps : a->contacts > b->contacts;
             });
             auto graph = std::make_shared<graph::ConstraintGraph>(
                 std::shared_ptr<const model::ConfigurationSpace>(device_, &device_->configurationSpace()));
             for (const StateInfo *s : order)
-                graph->addState(s->name, setOf(s->validation), s->waypoint);
+                graph->addState(s->name, setOf(s->validation, s->stability), s->waypoint);
             for (const auto &t : transitions)
                 graph->addTransition(t.name, t.origin, t.destination, t.state, setOf(t.parametrization), t.weight);
             for (const auto &f : foliations)

@@ -307,6 +307,21 @@ namespace ompl_manip
             return polygon;
         }
 
+        std::vector<stability::ContactPoint> contactPoints(const model::Device &device, const std::string &modelName,
+                                                           const ContactSurface &contact)
+        {
+            const std::string linkName = modelName + "/" + contact.link;
+            const int link = device.findLink(linkName);
+            if (link < 0)
+                throw std::invalid_argument("contactPoints('" + modelName + "/" + contact.name +
+                                            "'): the device has no link '" + linkName + "'");
+            const Eigen::Vector3d push = -contact.normal();
+            std::vector<stability::ContactPoint> points;
+            for (const Eigen::Vector3d &v : contact.vertices)
+                points.push_back({link, v, push});
+            return points;
+        }
+
         PlacementFunction::PlacementFunction(const std::string &name, model::DeviceConstPtr device,
                                              std::vector<ContactPolygon> objectPolygons,
                                              std::vector<ContactPolygon> supportPolygons, Output output)

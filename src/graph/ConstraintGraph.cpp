@@ -11,8 +11,10 @@ namespace ompl_manip
     {
         namespace
         {
-            /** Append the constraints of `from` to `to` at level 0, skipping those already in `to`
-                (the same Constraint object); returns the entries added (indices in `to`). */
+            /** Append the constraints of `from` to `to` at their levels in `from` (a state's stability
+                criterion stays below its contacts, Sec. 2.3.2; parametrizations are at level 0), skipping
+                those already in `to` (the same Constraint object); returns the entries added (indices
+                in `to`). */
             std::vector<std::size_t> merge(constraints::ConstraintSet &to, const constraints::ConstraintSet &from,
                                            bool keepRightHandSides)
             {
@@ -25,7 +27,7 @@ namespace ompl_manip
                                   to.rightHandSide(j).isApprox(from.rightHandSide(i));
                     if (present && keepRightHandSides)
                         continue;
-                    const std::size_t k = to.add(from.constraint(i), 0);
+                    const std::size_t k = to.add(from.constraint(i), from.level(i));
                     if (keepRightHandSides)
                         to.setRightHandSide(k, from.rightHandSide(i));
                     added.push_back(k);

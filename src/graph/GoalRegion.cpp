@@ -20,7 +20,7 @@ namespace ompl_manip
                 const auto &validation = graph.state(state).constraints;
                 for (std::size_t i = 0; i < validation.size(); ++i)
                 {
-                    const std::size_t k = set.add(validation.constraint(i), 0);
+                    const std::size_t k = set.add(validation.constraint(i), validation.level(i));
                     set.setRightHandSide(k, validation.rightHandSide(i));
                 }
                 for (std::size_t i = 0; i < d.locks.size(); ++i)

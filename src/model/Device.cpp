@@ -391,6 +391,34 @@ namespace ompl_manip
         {
             if (!(totalMass_ > 0.0))
                 throw std::logic_error("Device::centerOfMass: the device has no mass (no URDF inertial)");
+            // Link 0 is the world: its subtree is the whole device.
+            if (withJacobian)
+            {
+                Eigen::Ref<Eigen::MatrixXd> J(data.comJacobian);
+                data.com = subtreeCenterOfMass(data, 0, &J);
+            }
+            else
+                data.com = subtreeCenterOfMass(data, 0, nullptr);
+        }
+
+        double Device::subtreeMass(int link) const
+        {
+            double m = 0.0;
+            for (std::size_t l = 0; l < links_.size(); ++l)
+            {
+                int a = static_cast<int>(l);
+                while (a >= 0 && a != link)
+                    a = links_[static_cast<std::size_t>(a)].parentLink;
+                if (a == link)
+                    m += links_[l].mass;
+            }
+            return m;
+        }
+
+        Eigen::Vector3d Device::subtreeCenterOfMass(DeviceData &data, int link, Eigen::Ref<Eigen::MatrixXd> *J) const
+        {
+            if (link < 0 || link >= static_cast<int>(links_.size()))
+                throw std::invalid_argument("Device::subtreeCenterOfMass: no link " + std::to_string(link));
             for (std::size_t l = 0; l < links_.size(); ++l)
             {
                 data.subtreeMass[l] = links_[l].mass;
@@ -402,49 +430,70 @@ namespace ompl_manip
                 data.subtreeMass[joint.parentLink] += data.subtreeMass[joint.childLink];
                 data.subtreeMassMoment[joint.parentLink] += data.subtreeMassMoment[joint.childLink];
             }
-            data.com = data.subtreeMassMoment[0] / totalMass_;
-            if (!withJacobian)
-                return;
-            Eigen::MatrixXd &J = data.comJacobian;
-            J.setZero();
-            const double invM = 1.0 / totalMass_;
+            const double M = data.subtreeMass[link];
+            if (!(M > 0.0))
+                throw std::logic_error("Device::subtreeCenterOfMass: the subtree of link '" + links_[link].name +
+                                       "' has no mass (no URDF inertial)");
+            const Eigen::Vector3d com = data.subtreeMassMoment[link] / M;
+            if (J == nullptr)
+                return com;
+            Eigen::Ref<Eigen::MatrixXd> &Jc = *J;
+            Jc.setZero();
+            const double invM = 1.0 / M;
             for (std::size_t j = 0; j < joints_.size(); ++j)
             {
                 const Joint &joint = joints_[j];
                 if (joint.type == JointType::Fixed)
                     continue;
-                const double m = data.subtreeMass[joint.childLink] * invM;
-                const Eigen::Vector3d mc = data.subtreeMassMoment[joint.childLink] * invM;
+                // Inside the subtree: the joint moves its child's subtree. Above it (an ancestor of
+                // `link`): the whole subtree. Elsewhere: nothing.
+                int a = joint.childLink;
+                while (a >= 0 && a != link)
+                    a = links_[static_cast<std::size_t>(a)].parentLink;
+                int moved = -1;
+                if (a == link)
+                    moved = joint.childLink;
+                else
+                {
+                    for (int s : links_[link].supportJoints)
+                        if (s == static_cast<int>(j))
+                            moved = link;
+                }
+                if (moved < 0)
+                    continue;
+                const double m = data.subtreeMass[moved] * invM;
+                const Eigen::Vector3d mc = data.subtreeMassMoment[moved] * invM;
                 const Transform &F = data.jointFrames[j];
                 const int iv = joint.iv;
                 switch (joint.type)
                 {
                     case JointType::Revolute:
                     case JointType::Continuous:
-                        J.col(iv) = (F.R * joint.axis).cross(mc - m * F.p);
+                        Jc.col(iv) = (F.R * joint.axis).cross(mc - m * F.p);
                         break;
                     case JointType::Prismatic:
-                        J.col(iv) = m * (F.R * joint.axis);
+                        Jc.col(iv) = m * (F.R * joint.axis);
                         break;
                     case JointType::Planar:
                     {
                         const Eigen::Vector3d &c = data.linkPoses[joint.childLink].p;
-                        J.block<3, 2>(0, iv) = m * F.R.leftCols<2>();
-                        J.col(iv + 2) = F.R.col(2).cross(mc - m * c);
+                        Jc.block<3, 2>(0, iv) = m * F.R.leftCols<2>();
+                        Jc.col(iv + 2) = F.R.col(2).cross(mc - m * c);
                         break;
                     }
                     case JointType::Floating:
                     {
                         const Eigen::Vector3d &c = data.linkPoses[joint.childLink].p;
-                        J.block<3, 3>(0, iv) = m * F.R;
+                        Jc.block<3, 3>(0, iv) = m * F.R;
                         for (int k = 0; k < 3; ++k)
-                            J.col(iv + 3 + k) = F.R.col(k).cross(mc - m * c);
+                            Jc.col(iv + 3 + k) = F.R.col(k).cross(mc - m * c);
                         break;
                     }
                     default:
                         break;
                 }
             }
+            return com;
         }
 
         Eigen::VectorXd Device::configuration(const std::map<std::string, double> &jointValues) const

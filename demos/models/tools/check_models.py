@@ -46,6 +46,14 @@ NAMED_CONFIGS = {
                   "right_s1": 0.8672, "right_e1": -1.2409, "right_w1": 1.0335},
         "forward": {"left_s1": PI / 2, "right_s1": PI / 2},
     },
+    "humanoid": {
+        "zero": {},
+        # the stand of demos/models/README.md (knees bent, soles flat, arms slightly away)
+        "stand": {"left_hip_pitch": -0.35, "left_knee": 0.7, "left_ankle_pitch": -0.35,
+                  "right_hip_pitch": -0.35, "right_knee": 0.7, "right_ankle_pitch": -0.35,
+                  "left_shoulder_roll": 0.15, "right_shoulder_roll": -0.15,
+                  "left_elbow": -0.3, "right_elbow": -0.3},
+    },
     "planar3": {
         "zero": {},
         "folded": {"j2": PI / 2, "j3": PI / 2},

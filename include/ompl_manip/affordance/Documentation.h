@@ -15,6 +15,7 @@
  *     <link name="base_link"/>
  *     <point>x y z  x y z  x y z ...</point>           a convex planar polygon, vertices in order
  *     <shape>i0 i1 i2 ...</shape>                      optional: the vertex order as indices into <point>
+ *     <normal xyz="0 0 -1"/>                           optional: the outward normal, checked against the order
  *   </contact>
  *   <disable_collisions link1="a" link2="b" reason="Adjacent"/>
  *
@@ -37,6 +38,11 @@
  *    is optional (default 0), >= 0 and <= maxClearance.
  *  - Every referenced link is a link of the URDF (when the parser is given its links).
  *    <disable_collisions> names two different links.
+ *  - A contact's <normal>, when given, is a non-zero vector along the outward normal of the vertex
+ *    order (within 1e-6 of the cosine); a reversed order is reported as such.
+ *  - Contacts on a robot (a foot's sole, a palm) are the same polygons: its vertices are the point
+ *    contacts of the stability criteria, pushed along minus the outward normal (contactPoints in
+ *    ManipulationConstraints.h).
  *  - Contact polygons (checkContactPolygon): at least 3 vertices, finite coordinates of
  *    magnitude <= maxCoordinate, no two vertices equal, non-zero area, planar within 1e-6 m,
  *    strictly convex in the given order and winding once. The check costs O(n) expected time

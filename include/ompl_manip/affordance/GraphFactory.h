@@ -37,6 +37,28 @@
  * foliation is not trivial and the first step's own leaf does not already fix it (a fixed-root
  * object's release step moves in S0, whose leaf holds the object's joints: the crossing could only
  * meet its own leaf), and only with crossedFoliation on.
+ *
+ * Robots that stand (thesis Sec. 2.3.2, 5.3.1). A model with a floating or planar root, no handle
+ * and documented contacts is a standing robot: its contacts (the soles, a hand that may lean on a
+ * surface) are *stance contacts*, placed on the contact surfaces of the environment (the models
+ * with a fixed root) by the placement constraints of Eq. 4.8 — a foot may slide on its step, its
+ * position there is the leaf parameter of Eq. 4.10 — and they are no support for objects. Every
+ * state is then a grasp mapping together with a stance: the set of stance contacts that touch,
+ * at least one per standing robot. A stance's validation holds its contacts' placements at level
+ * 0 and the robot's stability over the contacts' points at level 1 (GraphFactoryOptions::stability;
+ * stability is evaluated only where the contacts hold). Its parametrization is the contacts'
+ * placement parametrizations. State names gain the stance: "free @ humanoid/left_foot,
+ * humanoid/right_foot". Between a stance S1 and S0 = S1 minus a contact c (same grasps):
+ *  - Guidance::None: "c lift : S0" from S1 to S0 in S1, "c land : S0" from S0 to S1 in S0 and its
+ *    crossed-foliation copy "c land : S0 (cf)", crossing the foliation of where c lands
+ *    ("foliation | stance c | S1", c's placement parametrization over S1);
+ *  - way-point states "c | intersec : S0" (S1's contacts, stable on S0's) and "c | presupport : S0"
+ *    (S0, with c at its pre-placement distance: the foot lifted straight up by its clearance), steps
+ *    "c lift | 01" (S1 → intersec, in S1), "c lift | 12" (intersec → presupport, in S0, c's
+ *    position on its surface kept), "c lift | 23" (presupport → S0, in S0) and back, "c land | 32",
+ *    "| 21", "| 10"; as way-point transitions "c lift : S0" and "c land : S0", the landing's
+ *    crossed-foliation copy crossing where c lands.
+ * Every grasp transition then runs within one stance (its names gain the context of that state).
  */
 #ifndef OMPL_MANIP_AFFORDANCE_GRAPH_FACTORY_
 #define OMPL_MANIP_AFFORDANCE_GRAPH_FACTORY_
@@ -72,8 +94,22 @@ namespace ompl_manip
             bool allow{true};
         };
 
+        /** \brief The stability criterion of a standing robot's stances (thesis Sec. 2.3, Appendix B). */
+        enum class StabilityCriterion
+        {
+            None,               ///< contacts only (a robot that cannot fall)
+            CenterOfMass,       ///< Appendix B: CoM above the contact's centre (one contact), above the
+                                ///< segment between the two contacts' centres (two), above the centre
+                                ///< of all points (more)
+            StaticEquilibrium   ///< the frictionless multi-contact criterion (Eq. 2.3–2.6)
+        };
+        const char *stabilityCriterionName(StabilityCriterion criterion);  // "none", "com", "static_equilibrium"
+        /** \brief From "none" | "com" | "static_equilibrium"; throws std::invalid_argument. */
+        StabilityCriterion stabilityCriterionFromName(const std::string &name);
+
         struct GraphFactoryOptions
         {
+            StabilityCriterion stability{StabilityCriterion::StaticEquilibrium};
             Guidance guidance{Guidance::Waypoints};
             bool crossedFoliation{true};
             /** Gap kept between placed polygons (m): resting is then not a collision. */
@@ -130,8 +166,24 @@ namespace ompl_manip
                 std::invalid_argument naming the value on an unknown gripper or handle, a gripper or a
                 handle used twice, or a pair the rules forbid (no graph has that state). */
             std::string stateName(const std::vector<std::pair<std::string, std::string>> &grasps) const;
+            /** \brief The name build() gives a state with grasps and, for standing robots, the stance
+                contacts that touch ("model/contact"): stateName(grasps), then " @ " and the contacts in
+                the order of stanceContacts(). Throws std::invalid_argument naming the value on an unknown
+                or repeated contact, a standing robot without contact, or a stance given when there is
+                no standing robot. */
+            std::string stateName(const std::vector<std::pair<std::string, std::string>> &grasps,
+                                  const std::vector<std::string> &stance) const;
             /** \brief Whether the object has a floating or planar root joint. */
             bool placeable(const std::string &object) const;
+            /** \brief Whether a model stands: a floating or planar root, no handle, documented contacts. */
+            bool standing(const std::string &model) const;
+            /** \brief The stance contacts of the standing robots, "model/contact". */
+            std::vector<std::string> stanceContacts() const;
+            /** \brief The stability constraint of a standing robot on a set of its stance contacts (the
+                criterion of `criterion`; null for None); throws std::invalid_argument on an unknown
+                contact or an empty set. */
+            constraints::ConstraintPtr stabilityConstraint(const std::vector<std::string> &contacts,
+                                                           StabilityCriterion criterion) const;
             /** \brief Documentation of a model (throws std::invalid_argument if none was added). */
             const Documentation &documentation(const std::string &model) const;
             const model::DeviceConstPtr &device() const
@@ -158,7 +210,14 @@ namespace ompl_manip
             std::vector<GripperEntry> grippers_;
             std::vector<HandleEntry> handles_;
             std::vector<std::string> gripperNames_, handleNames_;
-            std::map<std::string, std::vector<ContactPolygon>> contacts_;  // by model
+            struct StanceEntry
+            {
+                std::string name, model;
+                ContactPolygon polygon;
+                std::vector<stability::ContactPoint> points;
+            };
+            std::map<std::string, std::vector<ContactPolygon>> contacts_;  // by model: supports (and objects' own)
+            std::vector<StanceEntry> stance_;                            // the standing robots' contacts
             std::vector<Rule> rules_;
         };
     }  // namespace affordance

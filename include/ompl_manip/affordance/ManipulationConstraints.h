@@ -32,6 +32,7 @@
 #include "ompl_manip/affordance/Documentation.h"
 #include "ompl_manip/constraints/Constraint.h"
 #include "ompl_manip/constraints/Functions.h"
+#include "ompl_manip/stability/StabilityFunctions.h"
 
 #include <Eigen/StdVector>
 
@@ -80,6 +81,13 @@ namespace ompl_manip
             the frame if the device has no such frame, or one that is not this contact's. */
         ContactPolygon contactPolygon(const model::Device &device, const std::string &modelName,
                                       const ContactSurface &contact);
+
+        /** \brief The point contacts of a documented contact surface on a robot link, for the stability
+            criteria: its vertices, each pushed along minus the outward normal (the environment pushes
+            the sole up). Throws std::invalid_argument naming the link if the device has no link
+            "model/link". */
+        std::vector<stability::ContactPoint> contactPoints(const model::Device &device, const std::string &modelName,
+                                                           const ContactSurface &contact);
 
         /** \brief The closest pair of a placement function at a configuration (Eq. 4.7). */
         struct ClosestContact

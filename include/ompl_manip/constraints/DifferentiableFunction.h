@@ -24,6 +24,7 @@
 #include <deque>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -50,8 +51,36 @@ namespace ompl_manip
             {
                 kinematicsValid_ = false;
             }
+            /** \brief A scratch object of type T in `slot` (default-constructed on first use, kept
+                afterwards): the working memory of a solver a function runs (the stability
+                criterion's non-negative least squares). Throws std::logic_error if the slot already
+                holds an object of another type (two functions disagreeing on the slot). */
+            template <class T>
+            T &object(std::size_t slot)
+            {
+                if (slot >= objects_.size())
+                    objects_.resize(slot + 1);
+                std::unique_ptr<ObjectBase> &o = objects_[slot];
+                if (!o)
+                    o = std::make_unique<Object<T>>();
+                auto *typed = dynamic_cast<Object<T> *>(o.get());
+                if (typed == nullptr)
+                    throw std::logic_error("FunctionWorkspace::object: slot " + std::to_string(slot) +
+                                           " holds an object of another type");
+                return typed->value;
+            }
 
         private:
+            struct ObjectBase
+            {
+                virtual ~ObjectBase() = default;
+            };
+            template <class T>
+            struct Object : ObjectBase
+            {
+                T value;
+            };
+            std::vector<std::unique_ptr<ObjectBase>> objects_;
             const model::Device *device_{nullptr};
             std::unique_ptr<model::DeviceData> data_;
             Eigen::VectorXd q_;

@@ -187,6 +187,15 @@ namespace ompl_manip
             /** \brief Centre of mass in the world (data.com) and, if J is given, its 3 × nv Jacobian
                 (data.comJacobian); needs forwardKinematics first. */
             void centerOfMass(DeviceData &data, bool withJacobian = true) const;
+            /** \brief The mass of the links of `link`'s subtree (the link and every link below it: a
+                model, given its root link). */
+            double subtreeMass(int link) const;
+            /** \brief Centre of mass of `link`'s subtree in the world (a robot's own, without the objects
+                and the environment) and, if J is not null, its 3 × nv Jacobian: the joints above the
+                link move the subtree as a whole, the joints inside move their own subtrees. Needs
+                forwardKinematics first; fills data.subtreeMass and data.subtreeMassMoment as
+                centerOfMass does. Throws std::logic_error if the subtree has no mass. */
+            Eigen::Vector3d subtreeCenterOfMass(DeviceData &data, int link, Eigen::Ref<Eigen::MatrixXd> *J) const;
 
             /** \brief A configuration from joint values by joint name (others from q0, neutral by default). */
             Eigen::VectorXd configuration(const std::map<std::string, double> &jointValues) const;

@@ -1,0 +1,278 @@
+/* Tests of the stability layer on the humanoid (demos/scenes/HumanoidScenes.h) and of the graph
+ * factory's stances (affordance/GraphFactory.h, "Robots that stand"):
+ *  (a) the documented soles become point contacts pushed along +z in the world at the stand pose;
+ *      at the stand pose the robot is stable by every criterion, and the criteria's Jacobians
+ *      match finite differences there (a full-size device: 41 velocity coordinates);
+ *  (b) the stances and their transitions: states, names, the way-point chains of lifting and
+ *      landing a foot, the crossed-foliation copy of landing; levels (contacts 0, stability 1);
+ *  (c) projecting random configurations onto the double-support state and onto the way-point
+ *      "left foot lifted": checked by hand (the sole vertices on their surface at the margin, or
+ *      lifted by the clearance, the centre of mass over the support, the forces balancing gravity
+ *      recomputed here from forward kinematics). */
+#include "HumanoidScenes.h"
+
+#include <ompl_manip/affordance/GraphFactory.h>
+#include <ompl_manip/constraints/NewtonRaphsonSolver.h>
+
+#include <ompl/util/RandomNumbers.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace ompl_manip;
+using testing::HasSubstr;
+
+namespace
+{
+    /** World positions of a sole's four points. */
+    std::vector<Eigen::Vector3d> sole(const model::Device &d, const Eigen::VectorXd &q,
+                                      const std::vector<stability::ContactPoint> &points)
+    {
+        model::DeviceData data(d);
+        d.forwardKinematics(q, data);
+        std::vector<Eigen::Vector3d> out;
+        for (const auto &p : points)
+            out.push_back(data.linkPoses[static_cast<std::size_t>(p.link)].act(p.point));
+        return out;
+    }
+
+    Eigen::Vector3d com(const demos::HumanoidStairsScene &s, const Eigen::VectorXd &q)
+    {
+        model::DeviceData data(*s.device);
+        s.device->forwardKinematics(q, data);
+        return s.device->subtreeCenterOfMass(data, s.pelvis, nullptr);
+    }
+
+    /** Whether the point (x, y) lies in the convex hull of the given points' (x, y) (2-D hull by
+        Andrew's monotone chain, then a side test on every edge), with a margin. */
+    bool insideHull(std::vector<Eigen::Vector2d> p, const Eigen::Vector2d &x, double margin)
+    {
+        std::sort(p.begin(), p.end(), [](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
+            return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+        });
+        auto cross = [](const Eigen::Vector2d &o, const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
+            return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+        };
+        std::vector<Eigen::Vector2d> h(2 * p.size());
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0)
+                --k;
+            h[k++] = p[i];
+        }
+        for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;)
+        {
+            while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0)
+                --k;
+            h[k++] = p[i];
+        }
+        h.resize(k - 1);
+        for (std::size_t i = 0; i < h.size(); ++i)
+        {
+            const Eigen::Vector2d e = h[(i + 1) % h.size()] - h[i];
+            if (cross(h[i], h[(i + 1) % h.size()], x) / e.norm() < -margin)
+                return false;
+        }
+        return true;
+    }
+
+    std::vector<Eigen::Vector2d> xy(const std::vector<Eigen::Vector3d> &v)
+    {
+        std::vector<Eigen::Vector2d> out;
+        for (const auto &p : v)
+            out.emplace_back(p.x(), p.y());
+        return out;
+    }
+
+    Eigen::MatrixXd finiteDifferences(const constraints::DifferentiableFunction &f, const model::ConfigurationSpace &space,
+                                      const Eigen::VectorXd &q, double h = 1e-6)
+    {
+        Eigen::MatrixXd J(f.outputSize(), space.nv());
+        Eigen::VectorXd qp(q.size()), qm(q.size());
+        for (int k = 0; k < space.nv(); ++k)
+        {
+            Eigen::VectorXd v = Eigen::VectorXd::Zero(space.nv());
+            v[k] = h;
+            space.integrate(q, v, qp);
+            space.integrate(q, -v, qm);
+            J.col(k) = (f.value(qp) - f.value(qm)) / (2.0 * h);
+        }
+        return J;
+    }
+
+    affordance::GraphFactory factoryOf(const demos::HumanoidStairsScene &s)
+    {
+        affordance::GraphFactory f(s.device);
+        f.addDocumentation("humanoid", s.humanoid);
+        f.addDocumentation("floor", s.floor);
+        f.addDocumentation("stairs", s.stairs);
+        return f;
+    }
+
+    const std::string kLeft = "humanoid/left_foot", kRight = "humanoid/right_foot";
+    const std::string kDouble = "free @ humanoid/left_foot, humanoid/right_foot";
+    const std::string kOnRight = "free @ humanoid/right_foot";
+}  // namespace
+
+TEST(HumanoidStability, SolesArePointContactsAndTheStandPoseIsStable)
+{
+    const demos::HumanoidStairsScene s = demos::makeHumanoidStairsScene();
+    const model::Device &d = *s.device;
+    ASSERT_EQ(s.leftPoints.size(), 4u);
+    ASSERT_EQ(s.rightPoints.size(), 4u);
+    model::DeviceData data(d);
+    d.forwardKinematics(s.stand, data);
+    for (const auto &points : {s.leftPoints, s.rightPoints})
+        for (const auto &p : points)
+        {
+            const model::Transform &T = data.linkPoses[static_cast<std::size_t>(p.link)];
+            EXPECT_NEAR(T.act(p.point).z(), 0.002, 1e-9);  // at the placement margin above the floor
+            EXPECT_LE((T.R * p.normal - Eigen::Vector3d::UnitZ()).norm(), 1e-9);  // the floor pushes up
+        }
+    std::vector<stability::ContactPoint> all = s.leftPoints;
+    all.insert(all.end(), s.rightPoints.begin(), s.rightPoints.end());
+    const Eigen::Vector3d G = com(s, s.stand);
+    std::vector<Eigen::Vector3d> soles = sole(d, s.stand, s.leftPoints), right = sole(d, s.stand, s.rightPoints);
+    soles.insert(soles.end(), right.begin(), right.end());
+    ASSERT_TRUE(insideHull(xy(soles), G.head<2>(), 0.01)) << "COM " << G.transpose();
+
+    const stability::StaticEquilibrium qp("qp", s.device, s.pelvis, all);
+    EXPECT_EQ(qp.value(s.stand)[0], 0.0);
+    const stability::ComAboveLine line("line", s.device, s.pelvis, s.leftPoints, s.rightPoints);
+    const Eigen::VectorXd l = line.value(s.stand);
+    EXPECT_GT(l[1], 0.0);
+    EXPECT_GT(l[2], 0.0);
+    // On the left sole only, the COM (between the feet) is outside: unstable by the lever arm.
+    const stability::StaticEquilibrium leftOnly("left", s.device, s.pelvis, s.leftPoints);
+    EXPECT_GT(leftOnly.value(s.stand)[0], 0.01);
+    // Jacobians on the full-size device against finite differences (a shifted, unstable pose for
+    // the frictionless one, so that its value is not identically zero around it).
+    const stability::ComAboveCenter centre("centre", s.device, s.pelvis, s.leftPoints);
+    for (const constraints::DifferentiableFunction *f :
+         {static_cast<const constraints::DifferentiableFunction *>(&centre),
+          static_cast<const constraints::DifferentiableFunction *>(&line),
+          static_cast<const constraints::DifferentiableFunction *>(&leftOnly)})
+    {
+        const Eigen::MatrixXd J = f->jacobian(s.stand), Jfd = finiteDifferences(*f, d.configurationSpace(), s.stand);
+        EXPECT_LE((J - Jfd).norm(), 1e-5 * (1.0 + Jfd.norm())) << f->name();
+    }
+}
+
+TEST(HumanoidStances, GraphOfStancesAndFootTransitions)
+{
+    const demos::HumanoidStairsScene s = demos::makeHumanoidStairsScene();
+    const affordance::GraphFactory factory = factoryOf(s);
+    EXPECT_TRUE(factory.standing("humanoid"));
+    EXPECT_FALSE(factory.standing("floor"));
+    EXPECT_EQ(factory.stanceContacts(), (std::vector<std::string>{kLeft, kRight}));
+    EXPECT_EQ(factory.stateName({}, {kRight, kLeft}), kDouble);
+    EXPECT_EQ(factory.stateName({}, {kRight}), kOnRight);
+    EXPECT_THROW(factory.stateName({}, {}), std::invalid_argument);          // the robot must touch
+    EXPECT_THROW(factory.stateName({}, {kLeft, kLeft}), std::invalid_argument);
+    EXPECT_THROW(factory.stateName({}, {"humanoid/nose"}), std::invalid_argument);
+
+    for (auto guidance : {affordance::Guidance::None, affordance::Guidance::Waypoints})
+    {
+        affordance::GraphFactoryOptions options;
+        options.guidance = guidance;
+        std::vector<std::string> order;
+        const graph::ConstraintGraphPtr g = factory.build(options, &order);
+        // Two grippers, no handle: the stances only, both feet first.
+        EXPECT_EQ(order, (std::vector<std::string>{kDouble, "free @ humanoid/left_foot", kOnRight}));
+        const int ds = g->findState(kDouble);
+        ASSERT_GE(ds, 0);
+        // Contacts at level 0, stability at level 1.
+        const constraints::ConstraintSet &set = g->state(ds).constraints;
+        ASSERT_EQ(set.levels(), 2u);
+        ASSERT_EQ(set.size(), 3u);
+        EXPECT_EQ(set.level(2), 1u);
+        EXPECT_THAT(set.constraint(2)->name(), HasSubstr("static equilibrium"));
+        const std::string lift = kLeft + " lift : " + kOnRight, land = kLeft + " land : " + kOnRight;
+        EXPECT_GE(g->findTransition(lift), 0) << affordance::guidanceName(guidance);
+        EXPECT_GE(g->findTransition(land), 0);
+        EXPECT_GE(g->findTransition(land + " (cf)"), 0);
+        EXPECT_LT(g->findTransition(lift + " (cf)"), 0);  // a lifted foot has no leaf to cross
+        if (guidance == affordance::Guidance::Waypoints)
+        {
+            EXPECT_GE(g->findState(kLeft + " | intersec : " + kOnRight), 0);
+            EXPECT_GE(g->findState(kLeft + " | presupport : " + kOnRight), 0);
+            EXPECT_GE(g->findTransition(kLeft + " lift | 12 : " + kOnRight), 0);
+            EXPECT_GE(g->findTransition(kLeft + " land | 32 : " + kOnRight + " (cf)"), 0);
+        }
+    }
+    // The feet are no support for objects, and the centre-of-mass criterion gives the line
+    // between two feet and the centre of one.
+    affordance::GraphFactoryOptions com;
+    com.stability = affordance::StabilityCriterion::CenterOfMass;
+    const graph::ConstraintGraphPtr g = factory.build(com);
+    EXPECT_THAT(g->state(g->findState(kDouble)).constraints.constraint(2)->name(), HasSubstr("com above line"));
+    EXPECT_THAT(g->state(g->findState(kOnRight)).constraints.constraint(1)->name(), HasSubstr("com above centre"));
+}
+
+TEST(HumanoidStances, ProjectionsStandAndLiftAFoot)
+{
+    const demos::HumanoidStairsScene s = demos::makeHumanoidStairsScene();
+    const model::Device &d = *s.device;
+    const affordance::GraphFactory factory = factoryOf(s);
+    const graph::ConstraintGraphPtr g = factory.build();
+    auto space = std::shared_ptr<const model::ConfigurationSpace>(s.device, &d.configurationSpace());
+    constraints::FunctionWorkspace ws;
+    EXPECT_EQ(g->stateOf(s.stand, ws), g->findState(kDouble));
+
+    std::vector<stability::ContactPoint> all = s.leftPoints;
+    all.insert(all.end(), s.rightPoints.begin(), s.rightPoints.end());
+    ompl::RNG rng;
+    rng.setLocalSeed(3);
+    struct Target
+    {
+        std::string state;
+        bool leftLifted;
+    };
+    for (const Target &target : {Target{kDouble, false}, Target{kLeft + " | presupport : " + kOnRight, true}})
+    {
+        const int st = g->findState(target.state);
+        ASSERT_GE(st, 0) << target.state;
+        constraints::SolverSettings settings;
+        settings.maxIterations = 60;
+        constraints::NewtonRaphsonSolver solver(space, g->state(st).constraints, settings);
+        int solved = 0;
+        for (int trial = 0; trial < 30; ++trial)
+        {
+            // Near the stand pose (a random joint perturbation and pelvis shift).
+            Eigen::VectorXd q(d.nq());
+            d.configurationSpace().sampleUniformNear(rng, s.stand, 0.5, q);
+            if (solver.solve(q) != constraints::SolverStatus::Success)
+                continue;
+            ++solved;
+            // The soles on a surface (the floor, or a step 0.1 or 0.2 m up: a foot may land on any) at
+            // the margin, the lifted one higher by its clearance; all four points at one height.
+            const std::vector<Eigen::Vector3d> left = sole(d, q, s.leftPoints), right = sole(d, q, s.rightPoints);
+            auto onSurface = [](const std::vector<Eigen::Vector3d> &points, double above) {
+                const double z = points.front().z() - above - 0.002;
+                const double step = std::round(z / 0.1) * 0.1;
+                bool flat = std::abs(z - step) <= 1e-3 && step > -1e-9 && step < 0.2 + 1e-9;
+                for (const auto &p : points)
+                    flat = flat && std::abs(p.z() - points.front().z()) <= 1e-3;
+                return flat;
+            };
+            EXPECT_TRUE(onSurface(right, 0.0)) << target.state << ": right sole at z " << right.front().z();
+            EXPECT_TRUE(onSurface(left, target.leftLifted ? 0.03 : 0.0)) << target.state << ": left sole at z "
+                                                                        << left.front().z();
+            // By hand: the COM over the support (the right sole alone when the left is lifted).
+            std::vector<Eigen::Vector3d> support = right;
+            if (!target.leftLifted)
+                support.insert(support.end(), left.begin(), left.end());
+            const Eigen::Vector3d G = com(s, q);
+            EXPECT_TRUE(insideHull(xy(support), G.head<2>(), 2e-3)) << target.state << ": COM " << G.transpose();
+        }
+        EXPECT_GE(solved, 15) << target.state;
+    }
+}

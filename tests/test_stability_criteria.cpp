@@ -17,6 +17,7 @@
 #include <ompl_manip/constraints/Functions.h>
 #include <ompl_manip/constraints/NewtonRaphsonSolver.h>
 #include <ompl_manip/model/Device.h>
+#include <ompl_manip/projection/PathProjector.h>
 #include <ompl_manip/stability/StabilityFunctions.h>
 
 #include <ompl/util/RandomNumbers.h>
@@ -27,6 +28,7 @@
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <string>
@@ -530,4 +532,105 @@ TEST(StabilityHierarchy, ContactsFirstThenStability)
         EXPECT_LE(enumerationResidual(wrenchByHand(d, q, support, G)), 1e-8);
     }
     EXPECT_GE(solved, 15);
+}
+
+TEST(StabilityLipschitz, ComAboveCenterBoundHoldsTheOthersAreEstimates)
+{
+    // The proven constant of ComAboveCenter bounds the measured change of its Jacobian; the other
+    // two carry estimates, marked as such (the projectors then check the Jacobians a posteriori).
+    const Scene s = makeScene();
+    const model::Device &d = *s.device;
+    std::vector<ContactPoint> mixed = bottom(s);
+    mixed.push_back({s.arm, Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d::UnitZ()});
+    const ComAboveCenter f("centre", s.device, s.base, mixed);
+    ASSERT_TRUE(f.lipschitzIsBound());
+    const double K = f.lipschitzConstant();
+    ASSERT_GT(K, 0.0);
+    ompl::RNG rng;
+    rng.setLocalSeed(19);
+    double worst = 0.0;
+    Eigen::VectorXd q(d.nq()), q2(d.nq());
+    for (int trial = 0; trial < 300; ++trial)
+    {
+        d.configurationSpace().sampleUniform(rng, q);
+        Eigen::VectorXd v(d.nv());
+        for (int k = 0; k < d.nv(); ++k)
+            v[k] = rng.gaussian01();
+        v *= 0.05 / v.norm();
+        d.configurationSpace().integrate(q, v, q2);
+        worst = std::max(worst, (f.jacobian(q2) - f.jacobian(q)).norm() / v.norm());
+    }
+    EXPECT_LE(worst, K);
+    EXPECT_GT(worst, 0.0);
+    std::printf("ComAboveCenter: measured %.3f <= bound %.3f\n", worst, K);
+    const StaticEquilibrium qp("qp", s.device, s.base, bottom(s));
+    const ComAboveLine line("line", s.device, s.base, bottom(s), mixed);
+    EXPECT_FALSE(qp.lipschitzIsBound());
+    EXPECT_FALSE(line.lipschitzIsBound());
+    EXPECT_GT(qp.lipschitzConstant(), 0.0);
+    EXPECT_GT(line.lipschitzConstant(), 0.0);
+}
+
+TEST(StabilityRegion, PathProjectionsStopWhereTheRobotWouldFall)
+{
+    // The walker flat on the floor (a manifold constraint) and stable on the half support x ≤ 0 (a
+    // region: StaticEquilibrium::isRegion). Turning the arm from θ = 3 (G_x = 0.6 cos θ / 12 < 0)
+    // to θ = 0.5 leaves the region at θ = π/2: the projected path keeps the IPs inside, ends
+    // before π/2, and interpolation beyond fails; a path that stays inside succeeds.
+    const Scene s = makeScene();
+    const model::Device &d = *s.device;
+    const auto pose = std::make_shared<constraints::RelativeTransformation>("base pose", s.device, -1,
+                                                                            d.frameIndex("walker/base_link"));
+    auto flat = std::make_shared<constraints::Constraint>(pose, std::vector<bool>{false, false, true, true, true, false});
+    Eigen::VectorXd rhs(7);
+    rhs << 0, 0, 0.1, 0, 0, 0, 1;
+    flat->setDefaultRightHandSide(rhs);
+    const auto criterion = std::make_shared<StaticEquilibrium>("stability", s.device, s.base, bottom(s, -0.2, 0.0));
+    ASSERT_TRUE(criterion->isRegion());
+    constraints::ConstraintSet manifold, regions;
+    manifold.add(flat, 0);
+    regions.add(std::make_shared<constraints::Constraint>(criterion), 0);
+    auto space = std::make_shared<model::ConfigurationSpace>(d.configurationSpace());
+    projection::ProjectorSettings settings;
+    settings.maxPointsPerUnitLength = 1000;
+    for (auto type : {projection::ProjectorType::Progressive, projection::ProjectorType::Global})
+    {
+        auto projector = projection::makeProjector(type, space, manifold, settings);
+        projector->setRegions(regions);
+        const int hinge = d.joints()[static_cast<std::size_t>(d.jointIndex("walker/hinge"))].iq;
+        const Eigen::VectorXd q0 = configuration(s, Eigen::Vector3d(0.2, 0.1, 0.1), Eigen::Matrix3d::Identity(), 3.0);
+        const Eigen::VectorXd q1 = configuration(s, Eigen::Vector3d(0.2, 0.1, 0.1), Eigen::Matrix3d::Identity(), 0.5);
+        const Eigen::VectorXd q2 = configuration(s, Eigen::Vector3d(0.4, -0.1, 0.1), Eigen::Matrix3d::Identity(), 2.0);
+        EXPECT_TRUE(projector->inRegions(q0));
+        EXPECT_FALSE(projector->inRegions(q1));
+        projection::PathProjection path;
+        EXPECT_FALSE(projector->project(q0, q1, path)) << projection::projectorTypeName(type);
+        ASSERT_GE(path.points.size(), 2u);
+        EXPECT_FALSE(projector->inRegions(path.points.back()));  // the IP where the path leaves
+        // The walk along the curve stops at the edge of the region: its valid prefix.
+        model::PathWalker walker(d.configurationSpace());
+        model::WalkSettings ws;
+        ws.step = 0.01;
+        const model::WalkResult r = walker.walk(
+            path.points, projector->curve(path.points), [](const Eigen::Ref<const Eigen::VectorXd> &) { return true; },
+            model::WalkOrder::Prefix, ws, [] { return false; });
+        EXPECT_FALSE(r.valid());
+        EXPECT_GE(r.lastValid[hinge], M_PI / 2 - 1e-3);
+        EXPECT_LE(r.lastValid[hinge], M_PI / 2 + 0.02);  // within a walk step of the edge
+        path.points.pop_back();
+        path.points.push_back(r.lastValid);
+        for (const auto &p : path.points)
+        {
+            EXPECT_GE(p[hinge], M_PI / 2 - 1e-3);  // by hand: G_x ≤ 0 iff cos θ ≤ 0
+            model::DeviceData data(d);
+            d.forwardKinematics(p, data);
+            EXPECT_LE(enumerationResidual(wrenchByHand(d, p, bottom(s, -0.2, 0.0),
+                                                       d.subtreeCenterOfMass(data, s.base, nullptr))),
+                      1e-4);
+        }
+        Eigen::VectorXd out(d.nq());
+        EXPECT_FALSE(projector->interpolate(path.points.back(), q1, 1.0, out));
+        // Inside the region all the way: success.
+        EXPECT_TRUE(projector->project(q0, q2, path)) << projection::projectorTypeName(type);
+    }
 }

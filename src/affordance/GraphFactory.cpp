@@ -343,7 +343,7 @@ namespace ompl_manip
             if (j < 0)
                 return false;
             const auto type = device_->joints()[static_cast<std::size_t>(j)].type;
-            return type == model::JointType::Floating || type == model::JointType::Planar;
+            return (type == model::JointType::Floating || type == model::JointType::Planar) && !standing(object);
         }
 
         GraspConstraints GraphFactory::graspConstraints(const std::string &gripper, const std::string &handle) const

@@ -175,6 +175,12 @@ namespace ompl_manip
             return chainBound(*device_, joints, L);
         }
 
+        double DeviceFunction::pointLipschitzBound(int link, double offset) const
+        {
+            const Chain c = chainOf(*device_, device_->frameIndex(device_->links().at(static_cast<std::size_t>(link)).name));
+            return chainBound(*device_, c.joints, c.length + offset);
+        }
+
         DeviceFunction::FramePairChain DeviceFunction::framePairChain(int frameA, int frameB) const
         {
             FramePairChain c;

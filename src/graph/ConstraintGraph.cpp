@@ -404,8 +404,28 @@ namespace ompl_manip
           , transition_(transition)
           , target_(graph.space(), graph.targetSet(transition, &targetParam_, &targetCrossing_), solverSettings)
         {
-            path_ = projection::makeProjector(type, graph.space(), graph.reachabilitySet(transition, &pathParam_),
-                                              projectorSettings, solverSettings);
+            // Region constraints (static stability) are checked along the path, not projected onto
+            // (DifferentiableFunction::isRegion); the parametrization entries are renumbered.
+            std::vector<std::size_t> fullParam;
+            const constraints::ConstraintSet full = graph.reachabilitySet(transition, &fullParam);
+            constraints::ConstraintSet manifold, regions;
+            std::vector<std::size_t> index(full.size(), 0);
+            for (std::size_t i = 0; i < full.size(); ++i)
+            {
+                const bool region = full.constraint(i)->function()->isRegion();
+                constraints::ConstraintSet &to = region ? regions : manifold;
+                index[i] = to.add(full.constraint(i), region ? 0 : full.level(i));
+                to.setRightHandSide(index[i], full.rightHandSide(i));
+                if (region)
+                    for (std::size_t p : fullParam)
+                        if (p == i)
+                            throw std::logic_error("TransitionProjector: transition '" + graph.transition(transition).name +
+                                                   "' has a region constraint in its parametrization");
+            }
+            for (std::size_t p : fullParam)
+                pathParam_.push_back(index[p]);
+            path_ = projection::makeProjector(type, graph.space(), std::move(manifold), projectorSettings, solverSettings);
+            path_->setRegions(std::move(regions));
         }
 
         void TransitionProjector::setLeafFrom(const Eigen::Ref<const Eigen::VectorXd> &q)

@@ -145,7 +145,21 @@ namespace ompl_manip
                                         double t, Eigen::Ref<Eigen::VectorXd> out)
         {
             space_->interpolate(a, b, t, out);
-            return projectPoint(out);
+            return projectPoint(out) && inRegions(out);
+        }
+
+        bool PathProjector::inRegions(const Eigen::Ref<const Eigen::VectorXd> &q)
+        {
+            const double tolerance = solver_.settings().tolerance;
+            for (std::size_t i = 0; i < regions_.size(); ++i)
+            {
+                const auto &c = *regions_.constraint(i);
+                regionError_.resize(c.size());
+                c.error(q, regions_.rightHandSide(i), solver_.workspace(), regionError_, nullptr);
+                if (!(regionError_.norm() <= tolerance))
+                    return false;
+            }
+            return true;
         }
 
         model::PathWalker::Curve PathProjector::curve(const std::vector<Eigen::VectorXd> &points)
@@ -164,7 +178,7 @@ namespace ompl_manip
                 throw std::invalid_argument(std::string(name()) + " projector: configurations of size " +
                                             std::to_string(q0.size()) + " and " + std::to_string(qe.size()) +
                                             ", expected " + std::to_string(space_->nq()));
-            if (!q0.allFinite() || !solver_.isSatisfied(q0))
+            if (!q0.allFinite() || !solver_.isSatisfied(q0) || !inRegions(q0))
                 return false;
             if (!qe.allFinite())
             {
@@ -181,6 +195,16 @@ namespace ompl_manip
                 return true;
             }
             result.success = doProject(q0, qe, result);
+            if (!regions_.empty())
+                for (std::size_t i = 1; i < result.points.size(); ++i)
+                    if (!inRegions(result.points[i]))
+                    {
+                        // Up to the first IP outside: its segment is where the path leaves the regions,
+                        // which a walk along curve() finds (interpolate() fails outside).
+                        result.points.resize(i + 1);
+                        result.success = false;
+                        break;
+                    }
             return result.success;
         }
 

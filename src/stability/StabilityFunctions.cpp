@@ -146,6 +146,16 @@ namespace ompl_manip
             for (int i = 0; i < static_cast<int>(contacts_.size()); ++i)
                 all.push_back(i);
             all_ = meanGroups(all);
+            double Kc = 0.0;
+            for (const MeanGroup &g : all_)
+            {
+                double offset = 0.0;
+                for (const ContactPoint &c : contacts_)
+                    if (c.link == g.link)
+                        offset = std::max(offset, c.point.norm());
+                Kc = std::max(Kc, pointLipschitzBound(g.link, offset));
+            }
+            bound_ = constraints::CenterOfMass(name + " | com", device_).lipschitzConstant() + Kc;
         }
 
         void ComAboveCenter::compute(const Eigen::Ref<const Eigen::VectorXd> &q, constraints::FunctionWorkspace &ws,
@@ -195,6 +205,7 @@ namespace ompl_manip
                 r.push_back(static_cast<int>(left.size()) + i);
             left_ = meanGroups(l);
             right_ = meanGroups(r);
+            setLipschitzConstant(constraints::estimateLipschitzConstant(*this, device_->configurationSpace(), 100), false);
         }
 
         std::vector<constraints::ComparisonType> comAboveLineComparisons()
@@ -252,6 +263,7 @@ namespace ompl_manip
                     links_.push_back(c.link);
                     linkFrames_.push_back(device_->frameIndex(device_->links()[static_cast<std::size_t>(c.link)].name));
                 }
+            setLipschitzConstant(constraints::estimateLipschitzConstant(*this, device_->configurationSpace(), 100), false);
         }
 
         void StaticEquilibrium::fillWrench(const model::DeviceData &data, const Eigen::Vector3d &G,

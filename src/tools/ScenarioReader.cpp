@@ -125,7 +125,19 @@ namespace ompl_manip
                     if (const YAML::Node g = root["graph"])
                     {
                         checkKeys(g, "graph", {"crossed_foliation", "placement_margin", "collision_step",
-                                               "max_points_per_unit_length", "lipschitz"});
+                                               "max_points_per_unit_length", "lipschitz", "stability"});
+                        if (const YAML::Node n = g["stability"])
+                        {
+                            const std::string k = string(n, "graph.stability");
+                            try
+                            {
+                                s.stability = affordance::stabilityCriterionFromName(k);
+                            }
+                            catch (const std::invalid_argument &)
+                            {
+                                fail(n, "graph.stability", "expected none, com or static_equilibrium, got", k);
+                            }
+                        }
                         if (const YAML::Node n = g["lipschitz"])
                         {
                             // Only the certain constant is left: `estimate` (a sampled K, no proof
@@ -546,9 +558,25 @@ namespace ompl_manip
                 ConfigurationSpec readConfiguration(const YAML::Node &node, const std::string &path)
                 {
                     record(node, path);
-                    checkKeys(node, path, {"joints", "objects"});
+                    checkKeys(node, path, {"joints", "objects", "stance"});
                     ConfigurationSpec c;
                     c.key = path;
+                    if (const YAML::Node stance = node["stance"])
+                    {
+                        const std::string key = path + ".stance";
+                        if (path == "start")
+                            fail(stance, key, "the start's stance is the one its configuration stands on, got",
+                                 describe(stance), "give the robot's pose and joints; a goal may name a stance");
+                        checkSequence(stance, key, false);
+                        for (std::size_t i = 0; i < stance.size(); ++i)
+                        {
+                            const std::string contact = string(stance[i], key + "[" + std::to_string(i) + "]");
+                            if (std::find(c.stance.begin(), c.stance.end(), contact) != c.stance.end())
+                                fail(stance[i], key + "[" + std::to_string(i) + "]", "contact given twice:", contact);
+                            c.stance.push_back(contact);
+                        }
+                        c.stanceGiven = true;
+                    }
                     if (const YAML::Node joints = node["joints"])
                     {
                         const std::string key = path + ".joints";

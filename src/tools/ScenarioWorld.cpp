@@ -278,11 +278,12 @@ namespace ompl_manip
                 }
             try
             {
-                region.state = factory_->stateName(grasps);
+                region.state = factory_->stateName(grasps, spec.stanceGiven ? spec.stance : factory_->stanceContacts());
             }
             catch (const std::invalid_argument &e)
             {
-                throw error(spec.key + ".objects", "the grasps name no state of the graph", std::nullopt, e.what());
+                throw error(spec.stanceGiven ? spec.key + ".stance" : spec.key + ".objects",
+                            "the grasps and stance name no state of the graph", std::nullopt, e.what());
             }
             // Locks: the joints the goal gives, the roots of the objects it places.
             auto lock = [&](int j) {
@@ -331,8 +332,9 @@ namespace ompl_manip
             // joint limits that holds it at its goal pose (the other objects where the goal puts them).
             for (const auto &kv : spec.objects)
             {
-                if (!kv.second.pose || !kv.second.grasp.empty())
-                    continue;  // held at its pose: the region's own sample below shows whether it can be
+                if (!kv.second.pose || !kv.second.grasp.empty() || factory_->standing(kv.first))
+                    continue;  // held at its pose (the region's own sample below shows whether it can
+                               // be), or a robot that walks there on its own feet
                 const int rj = device_->findJoint(kv.first + "/root_joint");
                 const model::Joint &root = device_->joints()[static_cast<std::size_t>(rj)];
                 if ((start_.segment(root.iq, root.nq) - q.segment(root.iq, root.nq)).norm() <= configurationTolerance)
@@ -632,6 +634,11 @@ namespace ompl_manip
                                                   : ", " + okey) +
                                       ")");
                 }
+                if (!factory_->stanceContacts().empty())
+                    reasons.push_back("or a standing robot is not on its contacts (" +
+                                      join(factory_->stanceContacts(), ", ") + ") at the placement margin (" +
+                                      number(s.placementMargin) + " m), or not statically stable by graph.stability (" +
+                                      affordance::stabilityCriterionName(s.stability) + ")");
                 throw error(key, what + " satisfies no state of the graph", std::nullopt,
                             reasons.empty() ? "every object is placed or held; check the rules" : join(reasons, "; "));
             }
@@ -656,6 +663,7 @@ namespace ompl_manip
             options.guidance = guidance;
             options.crossedFoliation = scenario_.crossedFoliation;
             options.placementMargin = scenario_.placementMargin;
+            options.stability = scenario_.stability;
             graph::ConstraintGraphPtr g;
             try
             {

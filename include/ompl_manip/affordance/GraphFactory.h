@@ -173,7 +173,8 @@ namespace ompl_manip
                 no standing robot. */
             std::string stateName(const std::vector<std::pair<std::string, std::string>> &grasps,
                                   const std::vector<std::string> &stance) const;
-            /** \brief Whether the object has a floating or planar root joint. */
+            /** \brief Whether the object has a floating or planar root joint (a standing robot is not
+                placed as an object is: it stands on its stance contacts). */
             bool placeable(const std::string &object) const;
             /** \brief Whether a model stands: a floating or planar root, no handle, documented contacts. */
             bool standing(const std::string &model) const;

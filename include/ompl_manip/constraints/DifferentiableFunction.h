@@ -187,6 +187,16 @@ namespace ompl_manip
             {
                 return false;
             }
+            /** \brief Whether the function is zero on a set with interior (a region, not a manifold: the
+                frictionless stability criterion is zero wherever the robot can stand). Its Jacobian is
+                zero inside and jumps at the boundary, where Lemma 2.1's continuity certificate does not
+                hold; so the graph's path projections do not project onto a region but check it at
+                every point they return (PathProjector::setRegions), the way collisions are checked.
+                Single configurations (targets, goals) are still projected onto it. */
+            virtual bool isRegion() const
+            {
+                return false;
+            }
 
             /** \brief Mark (set to true) in `mask` (size nv) the velocity coordinates the value and the
                 Jacobian may depend on. The default marks all of them; functions of a few joints mark

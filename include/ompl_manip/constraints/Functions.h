@@ -34,6 +34,10 @@ namespace ompl_manip
             /** \brief Appendix A bound for the joints that move frame b relative to frame a
                 (-1: world), over the whole configuration space. */
             double frameLipschitzBound(int frameA, int frameB) const;
+            /** \brief Appendix A bound, over the whole configuration space, of the Jacobian of the world
+                position of a point `offset` metres (at most) from the origin of `link`: the bound of
+                the link's frame with the chain length grown by the offset. */
+            double pointLipschitzBound(int link, double offset) const;
 
         public:
             /** \brief The joints that move frame b relative to frame a (in one chain, not both),

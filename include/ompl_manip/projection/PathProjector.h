@@ -174,6 +174,23 @@ namespace ompl_manip
                 return (interrupt_ && interrupt_()) || util::interruptRequested();
             }
 
+            /** \brief Region constraints (DifferentiableFunction::isRegion, e.g. static stability) that
+                every point of the path must satisfy without being projected onto them: project()
+                keeps the IPs up to the first one outside (the result then fails: that last IP is
+                outside, its segment is where the path leaves), interpolate() fails outside, so a
+                walker along curve() stops there as at a collision and gives the valid prefix. Error
+                norm within the solver's tolerance, each constraint at its right-hand side. */
+            void setRegions(constraints::ConstraintSet regions)
+            {
+                regions_ = std::move(regions);
+            }
+            const constraints::ConstraintSet &regions() const
+            {
+                return regions_;
+            }
+            /** \brief Whether q satisfies every region constraint. */
+            bool inRegions(const Eigen::Ref<const Eigen::VectorXd> &q);
+
             /** \brief Number of Newton-Raphson projections run since construction (statistics). */
             std::size_t projections() const
             {
@@ -222,6 +239,8 @@ namespace ompl_manip
             std::function<bool()> interrupt_;
             Eigen::MatrixXd Ja_, Jb_;  // a-posteriori check: J at the centre of the ball, at the candidate
             int checkJacobians_{-1};  // -1: not decided yet
+            constraints::ConstraintSet regions_;
+            Eigen::VectorXd regionError_;
         };
 
         /** \brief Discretise at settings().pointwiseStep and project each sample: the baseline that jumps

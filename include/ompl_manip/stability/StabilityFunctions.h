@@ -40,8 +40,14 @@
  *    ‖r‖ times the residual's), so Newton-Raphson converges only linearly onto it, and a tolerance
  *    ε on the cost admits a residual of √(2ε) (1.4 cm of lever arm for ε = 10⁻⁴).
  *
- * None of the three has a proven Lipschitz constant of its Jacobian (the projectors estimate one
- * and check it a posteriori, as for any function without its own bound).
+ * Lipschitz constants of the Jacobians (for the continuity certificate of the path projectors).
+ * ComAboveCenter's is proven: G and c are convex combinations of link points, so their Jacobians
+ * change by at most the largest Appendix A bound of those points' chains (CenterOfMass's bound for
+ * G, DeviceFunction::pointLipschitzBound for the contact points), and K = K_G + K_c. ComAboveLine's
+ * rows are products of such points, and StaticEquilibrium's Jacobian changes with the active set:
+ * both carry a sampled estimate (estimateLipschitzConstant over the configuration space, 100
+ * samples, made once by the constructor) marked as an estimate, which the projectors use only
+ * with their a-posteriori Jacobian check.
  */
 #ifndef OMPL_MANIP_STABILITY_STABILITY_FUNCTIONS_
 #define OMPL_MANIP_STABILITY_STABILITY_FUNCTIONS_
@@ -123,8 +129,16 @@ namespace ompl_manip
             void compute(const Eigen::Ref<const Eigen::VectorXd> &q, constraints::FunctionWorkspace &workspace,
                          Eigen::Ref<Eigen::VectorXd> value, Eigen::Ref<Eigen::MatrixXd> *jacobian) const override;
 
+        protected:
+            /** \brief K_G + K_c (see the file comment): a proven bound. */
+            double analyticLipschitzConstant() const override
+            {
+                return bound_;
+            }
+
         private:
             std::vector<MeanGroup> all_;
+            double bound_{-1.0};
         };
 
         /** \brief Appendix B's CoM above the segment between the means of two contact sets:
@@ -178,6 +192,11 @@ namespace ompl_manip
             /** \brief The active set (bit i: contact i pushes) for n ≤ 30 contacts, else its hash. */
             int piece(const Eigen::Ref<const Eigen::VectorXd> &q, constraints::FunctionWorkspace &ws) const override;
             bool isPiecewise() const override
+            {
+                return true;
+            }
+            /** \brief Zero wherever the robot can stand: a region (DifferentiableFunction::isRegion). */
+            bool isRegion() const override
             {
                 return true;
             }

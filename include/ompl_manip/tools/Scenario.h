@@ -20,10 +20,13 @@
  *     collision_step: 0.02                 # configuration-space distance between collision checks (see Ranges)
  *     max_points_per_unit_length: 20       # N_max of the path projectors (1 to 1e6)
  *     lipschitz: bound                     # the only value: proven segment bounds (Appendix A)
+ *     stability: static_equilibrium        # standing robots' criterion: static_equilibrium | com | none
  *   start:
  *     joints: {ur5/shoulder_pan_joint: 0.0, ...}   # by device joint name; others neutral
  *     objects:                             # an object's root pose, or the pose a grasp gives it
  *       ball: {xyz: [0.3, 0, 0.792], rpy: [0, 0, 0]}
+ *     stance: [humanoid/left_foot, humanoid/right_foot]   # standing robots: the contacts that touch
+ *                                          # (optional; default every stance contact)
  *   goal:                                  # one configuration or region, or a list of them
  *     joints: {...}
  *     objects:
@@ -172,6 +175,10 @@ namespace ompl_manip
         {
             std::map<std::string, double> joints;
             std::map<std::string, ObjectPlacement> objects;
+            /** The stance contacts of standing robots that touch ("model/contact"); stanceGiven false:
+                every stance contact (both feet down). */
+            std::vector<std::string> stance;
+            bool stanceGiven{false};
             std::string key;  ///< its key path in the file ("start", "goal", "goal[1]"), for messages
         };
 
@@ -193,6 +200,7 @@ namespace ompl_manip
             std::vector<affordance::Rule> rules;
             bool crossedFoliation{true};
             double placementMargin{0.002};
+            affordance::StabilityCriterion stability{affordance::StabilityCriterion::StaticEquilibrium};
             double collisionStep{0.02};
             double maxPointsPerUnitLength{20.0};
             ConfigurationSpec start;

@@ -142,11 +142,12 @@ target_link_libraries(ompl_manip_test_planning PUBLIC ompl_manip ompl_manip_path
 # Plans the scenario files with MRRT on every guidance and checks the paths with the checker.
 ompl_manip_add_test(test_path_checker test_path_checker.cpp)
 target_link_libraries(test_path_checker PRIVATE ompl_manip_test_planning)
-# Goals given by object poses (graph/GoalRegion.h): sampling, validation, plans through OMPL.
+# The stability layer: NNLS, the criteria, and the humanoid's stances (with the path checker).
 ompl_manip_add_test(test_stability_nnls test_stability_nnls.cpp)
 ompl_manip_add_test(test_stability_criteria test_stability_criteria.cpp)
 ompl_manip_add_test(test_humanoid_stability test_humanoid_stability.cpp)
-target_link_libraries(test_humanoid_stability PRIVATE ompl_manip_demo_scenes)
+target_link_libraries(test_humanoid_stability PRIVATE ompl_manip_demo_scenes ompl_manip_path_checker)
+# Goals given by object poses (graph/GoalRegion.h): sampling, validation, plans through OMPL.
 ompl_manip_add_test(test_goal_region test_goal_region.cpp)
 target_link_libraries(test_goal_region PRIVATE ompl_manip_test_planning)
 # The thesis's experiments as scenario files: the files and graphs, and (slow) one plan of each.

@@ -10,9 +10,16 @@
  *      lifted by the clearance, the centre of mass over the support, the forces balancing gravity
  *      recomputed here from forward kinematics). */
 #include "HumanoidScenes.h"
+#include "PathChecker.h"
 
 #include <ompl_manip/affordance/GraphFactory.h>
 #include <ompl_manip/constraints/NewtonRaphsonSolver.h>
+#include <ompl_manip/graph/ConstraintGraph.h>
+#include <ompl_manip/projection/PathProjector.h>
+#include <ompl_manip/tools/Scenario.h>
+#include <ompl_manip/tools/ScenarioWorld.h>
+
+#include <ompl/util/Console.h>
 
 #include <ompl/util/RandomNumbers.h>
 
@@ -23,10 +30,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 using namespace ompl_manip;
+using testing::AllOf;
 using testing::HasSubstr;
 
 namespace
@@ -275,4 +285,182 @@ TEST(HumanoidStances, ProjectionsStandAndLiftAFoot)
         }
         EXPECT_GE(solved, 15) << target.state;
     }
+}
+
+/* ------------------------------------------------------------------ the scenario file */
+
+namespace
+{
+    const std::string kScenarioDir = std::string(OMPL_MANIP_SOURCE_DIR) + "/benchmarks/scenarios";
+
+    std::string stairsText()
+    {
+        std::ifstream in(kScenarioDir + "/humanoid_stairs.yaml");
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    }
+
+    std::string replaced(std::string text, const std::string &from, const std::string &to)
+    {
+        const std::size_t k = text.find(from);
+        EXPECT_NE(k, std::string::npos) << from;
+        if (k != std::string::npos)
+            text.replace(k, from.size(), to);
+        return text;
+    }
+
+    std::string scenarioError(const std::string &yaml, bool world)
+    {
+        try
+        {
+            tools::Scenario s = tools::loadScenarioString(yaml, "stairs.yaml", kScenarioDir);
+            if (world)
+                tools::ScenarioWorld w(std::move(s));
+        }
+        catch (const tools::ScenarioError &e)
+        {
+            return e.what();
+        }
+        catch (const std::exception &e)
+        {
+            return std::string("not a ScenarioError: ") + e.what();
+        }
+        return "no error";
+    }
+}  // namespace
+
+TEST(HumanoidScenario, StairsLoadsWithItsStancesAndRefusesBadStances)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const std::string text = stairsText();
+    ASSERT_FALSE(text.empty());
+    tools::ScenarioWorld world(tools::loadScenarioString(text, "stairs.yaml", kScenarioDir));
+    const auto g = world.graph(affordance::Guidance::Waypoints);
+    constraints::FunctionWorkspace ws;
+    EXPECT_EQ(g->state(g->stateOf(world.start(), ws)).name, kDouble);
+    ASSERT_EQ(world.goalRegions().size(), 1u);
+    EXPECT_EQ(world.goalRegions()[0].state, kDouble);
+    EXPECT_THAT(g->state(g->findState(kDouble)).constraints.describe(), HasSubstr("static equilibrium"));
+
+    // graph.stability: the criterion by name.
+    const std::string com = replaced(text, "stability: static_equilibrium", "stability: com");
+    tools::ScenarioWorld comWorld(tools::loadScenarioString(com, "stairs.yaml", kScenarioDir));
+    EXPECT_THAT(comWorld.graph(affordance::Guidance::None)->state(0).constraints.describe(), HasSubstr("com above line"));
+    EXPECT_THAT(scenarioError(replaced(text, "stability: static_equilibrium", "stability: qp"), false),
+                AllOf(HasSubstr("stairs.yaml: graph.stability: "), HasSubstr("\"qp\""),
+                      HasSubstr("none, com or static_equilibrium")));
+    // A stance: goals only, known contacts, the robot touching.
+    const std::string goalStance = "  stance: [humanoid/left_foot, humanoid/right_foot]\n";
+    EXPECT_THAT(scenarioError(replaced(text, "start:\n", "start:\n" + goalStance), false),
+                AllOf(HasSubstr("start.stance"), HasSubstr("the start's stance is the one its configuration stands on")));
+    EXPECT_THAT(scenarioError(replaced(text, "stance: [humanoid/left_foot, humanoid/right_foot]",
+                                       "stance: [humanoid/left_foot, humanoid/nose]"),
+                              true),
+                AllOf(HasSubstr("goal.stance"), HasSubstr("\"humanoid/nose\"")));
+    EXPECT_THAT(scenarioError(replaced(text, "stance: [humanoid/left_foot, humanoid/right_foot]",
+                                       "stance: [humanoid/left_foot, humanoid/left_foot]"),
+                              false),
+                AllOf(HasSubstr("goal.stance[1]"), HasSubstr("given twice")));
+    EXPECT_THAT(scenarioError(replaced(text, "stance: [humanoid/left_foot, humanoid/right_foot]", "stance: []"), true),
+                AllOf(HasSubstr("goal.stance"), HasSubstr("no contact of the standing robot 'humanoid'")));
+    // A start that does not stand: the pelvis 5 cm too high (the soles off the floor).
+    EXPECT_THAT(scenarioError(replaced(text, "xyz: [0.0, 0, 0.6456236277]", "xyz: [0.0, 0, 0.6956236277]"), true),
+                AllOf(HasSubstr("start"), HasSubstr("satisfies no state of the graph"),
+                      HasSubstr("standing robot is not on its contacts")));
+}
+
+/* ------------------------------------------------------------------ the independent checker */
+
+TEST(HumanoidChecker, StancesStabilityAndStillSolesCheckedIndependently)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const std::string file = kScenarioDir + "/humanoid_stairs.yaml";
+    tools::ScenarioWorld world(tools::loadScenario(file));
+    const path_checker::World checker(file);
+    const auto g = world.graph(affordance::Guidance::Waypoints);
+    const model::Device &d = *world.device();
+    const Eigen::VectorXd start = world.start();
+
+    // A motion of the double-support loop made by the library (a projected, densified path).
+    const int loop = g->findTransition("loop | " + kDouble);
+    ASSERT_GE(loop, 0);
+    projection::ProjectorSettings ps;
+    ps.maxPointsPerUnitLength = 200;  // as the scenario file says
+    graph::TransitionProjector tp(*g, loop, projection::ProjectorType::Progressive, ps);
+    tp.setLeafFrom(start);
+    ompl::RNG rng;
+    rng.setLocalSeed(5);
+    std::vector<path_checker::PathState> path;
+    int segments = 0;
+    Eigen::VectorXd from = start, q(d.nq()), x(d.nq());
+    for (int attempt = 0; attempt < 40 && segments < 3; ++attempt)
+    {
+        d.configurationSpace().sampleUniformNear(rng, from, 0.15, q);
+        if (tp.projectTarget(q) != constraints::SolverStatus::Success)
+            continue;
+        projection::PathProjection pp;
+        if (!tp.projectPath(from, q, pp))
+            continue;
+        for (std::size_t k = 0; k + 1 < pp.points.size(); ++k)
+            for (int j = 0; j < 10; ++j)
+                if (tp.pathProjector().interpolate(pp.points[k], pp.points[k + 1], j / 10.0, x))
+                    path.push_back({x, kDouble, "", segments});
+        from = pp.points.back();
+        ++segments;
+    }
+    path.push_back({from, kDouble, "", segments});
+    ASSERT_GE(segments, 1);
+    path_checker::CheckReport r = checker.check(path);
+    for (const char *k : {"stance", "stability"})
+    {
+        ASSERT_TRUE(r.residuals.count(k)) << k;
+        EXPECT_EQ(r.residuals.at(k).firstViolation, -1) << k << ": " << r.message;
+        EXPECT_LE(r.residuals.at(k).max, 1e-3) << k;
+    }
+    EXPECT_EQ(r.leaf.firstViolation, -1) << r.message;
+    EXPECT_EQ(r.collisionStates, 0) << r.message;
+    EXPECT_TRUE(r.startOk) << r.message;
+
+    // The checker's stability residual (its own FK, masses and enumeration) against the library's
+    // criterion, at configurations in and out of balance.
+    {
+        const demos::HumanoidStairsScene s = demos::makeHumanoidStairsScene();
+        std::vector<stability::ContactPoint> all = s.leftPoints;
+        all.insert(all.end(), s.rightPoints.begin(), s.rightPoints.end());
+        const stability::StaticEquilibrium both("both", s.device, s.pelvis, all), left("left", s.device, s.pelvis, s.leftPoints);
+        // Same model files, same configuration layout: the stairs scene's device has the humanoid
+        // first too, but the stairs there sit at another place; only the robot matters here.
+        const std::set<std::string> stanceBoth{kLeft, kRight}, stanceLeft{kLeft};
+        for (std::size_t i = 0; i < path.size(); i += 7)
+        {
+            const auto poses = checker.forwardKinematics(path[i].q);
+            EXPECT_NEAR(checker.stabilityResidual(poses, stanceBoth), both.value(path[i].q)[0], 1e-6);
+            EXPECT_NEAR(checker.stabilityResidual(poses, stanceLeft), left.value(path[i].q)[0], 1e-6);
+        }
+    }
+
+    // Wrong labels and moved soles are refused.
+    std::vector<path_checker::PathState> onLeft = {{start, "free @ humanoid/left_foot", "", 0}};
+    r = checker.check(onLeft);
+    EXPECT_GE(r.residuals["stability"].firstViolation, 0) << "the COM between the feet is off the left sole";
+    EXPECT_EQ(r.residuals["stance"].firstViolation, -1);
+    std::vector<path_checker::PathState> lifted = {{start, kLeft + " | presupport : " + kOnRight, "", 0}};
+    r = checker.check(lifted);
+    EXPECT_GE(r.residuals["presupport"].firstViolation, 0) << "the left sole is on the floor, not 3 cm up";
+    EXPECT_GE(r.residuals["stability"].firstViolation, 0);
+    Eigen::VectorXd slid = start;
+    slid[d.joints()[static_cast<std::size_t>(d.jointIndex("humanoid/root_joint"))].iq] += 0.01;
+    std::vector<path_checker::PathState> sliding = {{start, kDouble, "", 0}, {slid, kDouble, "", 0}};
+    r = checker.check(sliding);
+    EXPECT_EQ(r.residuals["stance"].firstViolation, -1);  // still on the floor, 1 cm further
+    EXPECT_EQ(r.leaf.firstViolation, 1);
+    EXPECT_THAT(r.leaf.what, HasSubstr("(touching)"));
+    // The transition names parse to their states (lift in S1 then S0, land back).
+    EXPECT_EQ(path_checker::stateOfTransition(kLeft + " lift | 01 : " + kOnRight).name(), kDouble);
+    EXPECT_EQ(path_checker::stateOfTransition(kLeft + " lift | 12 : " + kOnRight).name(), kOnRight);
+    EXPECT_EQ(path_checker::stateOfTransition(kLeft + " land | 10 : " + kOnRight).name(), kDouble);
+    EXPECT_EQ(path_checker::stateOfTransition(kLeft + " land : " + kOnRight + " (cf)").name(), kOnRight);
+    EXPECT_EQ(path_checker::parseStateName(kLeft + " | presupport : " + kOnRight).name(),
+              kLeft + " | presupport : " + kOnRight);
 }

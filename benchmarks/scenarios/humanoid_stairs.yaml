@@ -24,7 +24,7 @@ models:
     documentation: ../../demos/models/stairs.srdf
     root_joint: fixed
     pose: {xyz: [0.3, 0, 0], rpy: [0, 0, 0]}
-graph: {stability: static_equilibrium}
+graph: {stability: static_equilibrium, max_points_per_unit_length: 200}   # feet placements through 6-joint legs: 60 to 90 certified IPs per unit length (measured)
 start:
   joints: {humanoid/left_hip_pitch: -0.35, humanoid/left_knee: 0.7, humanoid/left_ankle_pitch: -0.35,
            humanoid/right_hip_pitch: -0.35, humanoid/right_knee: 0.7, humanoid/right_ankle_pitch: -0.35,

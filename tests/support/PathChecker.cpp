@@ -14,11 +14,14 @@
 #include <urdf_parser/urdf_parser.h>
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/SVD>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -350,16 +353,47 @@ namespace path_checker
         }
     }  // namespace
 
+    namespace
+    {
+        /* "grasps @ c1, c2" into the grasps part and the stance contacts. */
+        std::string splitStance(const std::string &text, std::set<std::string> &stance, bool &has, const std::string &whole)
+        {
+            const std::size_t at = text.rfind(" @ ");
+            if (at == std::string::npos)
+                return text;
+            has = true;
+            for (const std::string &c : splitOn(text.substr(at + 3), ", "))
+                if (c.empty() || !stance.insert(c).second)
+                    throw std::invalid_argument("path_checker: malformed stance in \"" + whole + "\"");
+            return text.substr(0, at);
+        }
+
+        std::string stanceName(const std::set<std::string> &stance, bool has)
+        {
+            if (!has)
+                return "";
+            std::string s;
+            for (const auto &c : stance)
+                s += (s.empty() ? "" : ", ") + c;
+            return " @ " + s;
+        }
+    }  // namespace
+
     // ---------------------------------------------------------------------- state names
     std::string StateSpec::name() const
     {
+        const std::string at = stanceName(stance, hasStance);
         if (waypoint == Waypoint::None)
-            return pairListName(grasps);
+            return pairListName(grasps) + at;
+        if (waypoint == Waypoint::StanceIntersec || waypoint == Waypoint::Presupport)
+            return contact + " | " + (waypoint == Waypoint::Presupport ? "presupport" : "intersec") + " : " +
+                   pairListName(grasps) + at;
         auto context = grasps;
         if (waypoint != Waypoint::Pregrasp)
             context.erase(gripper);
         const char *suffix = waypoint == Waypoint::Pregrasp ? "pregrasp" : waypoint == Waypoint::Intersec ? "intersec" : "preplace";
-        return gripper + " > " + handle + " | " + suffix + (context.empty() ? "" : " : " + pairListName(context));
+        return gripper + " > " + handle + " | " + suffix +
+               (context.empty() && !hasStance ? "" : " : " + pairListName(context) + at);
     }
 
     StateSpec parseStateName(const std::string &name)
@@ -368,8 +402,28 @@ namespace path_checker
         const std::size_t bar = name.find(" | ");
         if (bar == std::string::npos)
         {
-            s.grasps = parsePairList(name, name);
+            s.grasps = parsePairList(splitStance(name, s.stance, s.hasStance, name), name);
             return s;
+        }
+        if (name.substr(0, bar).find(" > ") == std::string::npos)
+        {
+            // A stance way-point: "c | intersec|presupport : context".
+            std::string rest = name.substr(bar + 3);
+            const std::size_t colon = rest.find(" : ");
+            if (colon == std::string::npos)
+                throw std::invalid_argument("path_checker: malformed stance way-point \"" + name + "\"");
+            StateSpec c = parseStateName(rest.substr(colon + 3));
+            rest = rest.substr(0, colon);
+            c.contact = name.substr(0, bar);
+            if (rest == "intersec")
+                c.waypoint = StateSpec::Waypoint::StanceIntersec;
+            else if (rest == "presupport")
+                c.waypoint = StateSpec::Waypoint::Presupport;
+            else
+                throw std::invalid_argument("path_checker: unknown stance way-point \"" + rest + "\" in \"" + name + "\"");
+            if (!c.hasStance || c.stance.count(c.contact))
+                throw std::invalid_argument("path_checker: stance way-point of a touching contact in \"" + name + "\"");
+            return c;
         }
         const auto pair = parsePairList(name.substr(0, bar), name);
         if (pair.size() != 1)
@@ -381,7 +435,7 @@ namespace path_checker
             context = rest.substr(colon + 3);
             rest = rest.substr(0, colon);
         }
-        s.grasps = parsePairList(context, name);
+        s.grasps = parsePairList(splitStance(context, s.stance, s.hasStance, name), name);
         s.gripper = pair.begin()->first;
         s.handle = pair.begin()->second;
         if (rest == "pregrasp")
@@ -428,6 +482,29 @@ namespace path_checker
                 context = name.substr(colon + 3);
             }
         }
+        for (const char *verb : {" lift", " land"})
+        {
+            // "c lift|land[ | NN] : S0": S1 is S0 with c touching.
+            const std::string v = verb;
+            if (pairPart.size() <= v.size() || pairPart.compare(pairPart.size() - v.size(), v.size(), v) != 0)
+                continue;
+            const std::string contact = pairPart.substr(0, pairPart.size() - v.size());
+            StateSpec s0 = parseStateName(context), s1 = s0;
+            if (!s0.hasStance || s0.stance.count(contact))
+                throw bad();
+            s1.stance.insert(contact);
+            const bool lift = v == " lift";
+            bool inOrigin;  // the motion lies in S1 (c touching)
+            if (step.empty())
+                inOrigin = lift;
+            else if (step == "01" || step == "10")
+                inOrigin = true;
+            else if (step == "12" || step == "23" || step == "32" || step == "21")
+                inOrigin = false;
+            else
+                throw bad();
+            return inOrigin ? s1 : s0;
+        }
         bool grasping = true;
         std::size_t k = pairPart.find(" > ");
         if (k == std::string::npos)
@@ -439,7 +516,7 @@ namespace path_checker
             throw bad();
         const std::string gripper = pairPart.substr(0, k), handle = pairPart.substr(k + 3);
         StateSpec s0;
-        s0.grasps = parsePairList(context, transitionName);
+        s0.grasps = parsePairList(splitStance(context, s0.stance, s0.hasStance, transitionName), transitionName);
         StateSpec s1 = s0;
         s1.grasps[gripper] = handle;
         bool inOrigin;  // the motion lies in s0 (the state without the grasp)
@@ -558,6 +635,8 @@ namespace path_checker
         {
             std::string name, model;
             int parentJoint{-1};
+            double mass{0.0};
+            Eigen::Vector3d com{Eigen::Vector3d::Zero()};  // in the link frame (URDF inertial origin)
             std::vector<Shape> shapes;
             std::vector<Eigen::Vector3d> points;  // origin and shape bounding-box corners (link frame)
         };
@@ -769,6 +848,11 @@ namespace path_checker
             l.name = model + "/" + ulink.name;
             l.model = model;
             l.points.push_back(Eigen::Vector3d::Zero());
+            if (ulink.inertial)
+            {
+                l.mass = ulink.inertial->mass;
+                l.com = fromUrdf(ulink.inertial->origin).translation();
+            }
             for (const auto &c : ulink.collision_array)
             {
                 if (!c || !c->geometry)
@@ -1211,12 +1295,149 @@ namespace path_checker
             return inside ? 0.0 : best;
         }
 
+        /* A standing robot: a free root, no handle, documented contacts (its soles). */
+        bool standing(const std::string &model) const
+        {
+            const ModelInfo *m = findModel(model);
+            if (!m || m->hasHandle || (m->root != JType::Floating && m->root != JType::Planar))
+                return false;
+            for (const auto &c : contacts)
+                if (c.model == model)
+                    return true;
+            return false;
+        }
+
+        const ContactInfo *findContact(const std::string &name) const
+        {
+            for (const auto &c : contacts)
+                if (c.name == name)
+                    return &c;
+            return nullptr;
+        }
+
+        /* A contact polygon M against the given supports, the closest pair (see placementResidual). */
+        double polygonResidual(const std::vector<Pose> &poses, const ContactInfo &M, double target,
+                               const std::function<bool(const ContactInfo &)> &isSupport, int *supportLink) const
+        {
+            double best = std::numeric_limits<double>::infinity();
+            const Pose &PM = poses[static_cast<std::size_t>(M.link)];
+            const Eigen::Vector3d cM = PM * M.centroid, nM = PM.linear() * M.normal;
+            for (const auto &S : contacts)
+            {
+                if (!isSupport(S))
+                    continue;
+                const Pose &PS = poses[static_cast<std::size_t>(S.link)];
+                const Eigen::Vector3d cS = PS * S.centroid, nS = PS.linear() * S.normal;
+                std::vector<Eigen::Vector3d> v;
+                for (const auto &x : S.vertices)
+                    v.push_back(PS * x);
+                const double height = (cM - cS).dot(nS);
+                const Eigen::Vector3d projected = cM - height * nS;
+                const double r = std::max({angleBetween(nM, -nS), std::abs(height - target), outsideDistance(projected, v, nS)});
+                if (r < best)
+                {
+                    best = r;
+                    if (supportLink)
+                        *supportLink = S.link;
+                }
+            }
+            return best;
+        }
+
+        double stanceResidual(const std::vector<Pose> &poses, const std::string &contact, bool pre) const
+        {
+            const ContactInfo *M = findContact(contact);
+            if (!M || !standing(M->model))
+                return -1.0;
+            // Supports: the environment's surfaces (models with a fixed root).
+            auto ground = [&](const ContactInfo &S) {
+                const ModelInfo *m = findModel(S.model);
+                return m && m->root == JType::Fixed;
+            };
+            double supportClearance = 0.0;
+            for (const auto &S : contacts)
+                if (ground(S))
+                    supportClearance = std::max(supportClearance, S.clearance);
+            const double target = placementMargin + (pre ? M->clearance + supportClearance : 0.0);
+            const double r = polygonResidual(poses, *M, target, ground, nullptr);
+            return std::isfinite(r) ? r : -1.0;
+        }
+
+        /* min over f >= 0 of ‖φ f − b‖ by enumerating the passive sets of at most 6 columns (the
+           optimum's passive columns are linearly independent, so there are at most rank φ ≤ 6 of
+           them): least squares (SVD) on each, kept when every force is non-negative. */
+        static double coneDistance(const Eigen::MatrixXd &phi, const Eigen::VectorXd &b)
+        {
+            const int n = static_cast<int>(phi.cols());
+            double best = b.norm();
+            std::vector<int> pick;
+            std::function<void(int)> rec = [&](int from) {
+                if (!pick.empty())
+                {
+                    Eigen::MatrixXd A(6, static_cast<int>(pick.size()));
+                    for (std::size_t k = 0; k < pick.size(); ++k)
+                        A.col(static_cast<Eigen::Index>(k)) = phi.col(pick[k]);
+                    Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+                    svd.setThreshold(1e-10);
+                    const Eigen::VectorXd x = svd.solve(b);
+                    if (x.minCoeff() >= -1e-12)
+                        best = std::min(best, (A * x - b).norm());
+                }
+                if (pick.size() == 6)
+                    return;
+                for (int i = from; i < n; ++i)
+                {
+                    pick.push_back(i);
+                    rec(i + 1);
+                    pick.pop_back();
+                }
+            };
+            rec(0);
+            return best;
+        }
+
+        double stabilityResidual(const std::vector<Pose> &poses, const std::set<std::string> &stance) const
+        {
+            if (stance.empty())
+                return -1.0;
+            std::string robot;
+            std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> points;  // P, n (world)
+            for (const auto &name : stance)
+            {
+                const ContactInfo *c = findContact(name);
+                if (!c || (!robot.empty() && c->model != robot))
+                    return -1.0;
+                robot = c->model;
+                const Pose &T = poses[static_cast<std::size_t>(c->link)];
+                for (const auto &v : c->vertices)
+                    points.emplace_back(T * v, -(T.linear() * c->normal));
+            }
+            double mass = 0.0;
+            Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+            for (std::size_t l = 0; l < links.size(); ++l)
+                if (links[l].model == robot)
+                {
+                    mass += links[l].mass;
+                    moment += links[l].mass * (poses[l] * links[l].com);
+                }
+            if (!(mass > 0.0))
+                return -1.0;
+            const Eigen::Vector3d G = moment / mass;
+            Eigen::MatrixXd phi(6, static_cast<int>(points.size()));
+            for (std::size_t i = 0; i < points.size(); ++i)
+                phi.col(static_cast<Eigen::Index>(i)) << points[i].second, (G - points[i].first).cross(points[i].second);
+            Eigen::VectorXd b = Eigen::VectorXd::Zero(6);
+            b[2] = 1.0;
+            return coneDistance(phi, b);
+        }
+
         double placementResidual(const std::vector<Pose> &poses, const std::string &object, bool pre, int *supportLink) const
         {
             double objectClearance = 0.0, supportClearance = 0.0;
             for (const auto &c : contacts)
-                (c.model == object ? objectClearance : supportClearance) =
-                    std::max(c.model == object ? objectClearance : supportClearance, c.clearance);
+                if (c.model == object || !standing(c.model))
+                    (c.model == object ? objectClearance : supportClearance) =
+                        std::max(c.model == object ? objectClearance : supportClearance, c.clearance);
             const double target = placementMargin + (pre ? objectClearance + supportClearance : 0.0);
             double best = std::numeric_limits<double>::infinity();
             for (const auto &M : contacts)
@@ -1227,7 +1448,7 @@ namespace path_checker
                 const Eigen::Vector3d cM = PM * M.centroid, nM = PM.linear() * M.normal;
                 for (const auto &S : contacts)
                 {
-                    if (S.model == object)
+                    if (S.model == object || standing(S.model))
                         continue;
                     const Pose &PS = poses[static_cast<std::size_t>(S.link)];
                     const Eigen::Vector3d cS = PS * S.centroid, nS = PS.linear() * S.normal;
@@ -1603,6 +1824,16 @@ namespace path_checker
         return impl_->placementResidual(links, object, preplacement, supportLink);
     }
 
+    double World::stanceResidual(const std::vector<Pose> &links, const std::string &contact, bool presupport) const
+    {
+        return impl_->stanceResidual(links, contact, presupport);
+    }
+
+    double World::stabilityResidual(const std::vector<Pose> &links, const std::set<std::string> &contacts) const
+    {
+        return impl_->stabilityResidual(links, contacts);
+    }
+
     std::vector<std::string> World::objects() const
     {
         std::vector<std::string> out;
@@ -1703,6 +1934,8 @@ namespace path_checker
         };
         std::map<std::string, StateSpec> specs;
         std::vector<Pose> previous;
+        std::map<std::string, Pose> soleReference;  // a touching stance contact's link pose since it touched
+        std::set<std::string> touchingBefore;
         for (std::size_t i = 0; i < path.size(); ++i)
         {
             const int index = static_cast<int>(i);
@@ -1764,6 +1997,50 @@ namespace path_checker
                 note(r.residuals[pre ? "preplacement" : "placement"], e < 0 ? std::numeric_limits<double>::infinity() : e,
                      index, tol.residual, std::string(pre ? "preplacement " : "placement ") + o);
             }
+
+            // Stances: the touching contacts placed on the environment, the lifted one of a
+            // presupport way-point at its pre-placement, each robot stable on its touching contacts,
+            // and a touching contact still (its leaf: where it stands) while it keeps touching.
+            if (spec.hasStance)
+            {
+                std::set<std::string> touching = spec.stance;
+                if (spec.waypoint == StateSpec::Waypoint::StanceIntersec)
+                    touching.insert(spec.contact);
+                for (const auto &c : touching)
+                {
+                    const double e = w.stanceResidual(poses, c, false);
+                    note(r.residuals["stance"], e < 0 ? std::numeric_limits<double>::infinity() : e, index, tol.residual,
+                         "stance " + c);
+                }
+                if (spec.waypoint == StateSpec::Waypoint::Presupport)
+                {
+                    const double e = w.stanceResidual(poses, spec.contact, true);
+                    note(r.residuals["presupport"], e < 0 ? std::numeric_limits<double>::infinity() : e, index,
+                         tol.residual, "presupport " + spec.contact);
+                }
+                std::map<std::string, std::set<std::string>> byRobot;
+                for (const auto &c : spec.stance)
+                    byRobot[modelOf(c)].insert(c);
+                for (const auto &kv : byRobot)
+                {
+                    const double e = w.stabilityResidual(poses, kv.second);
+                    note(r.residuals["stability"], e < 0 ? std::numeric_limits<double>::infinity() : e, index,
+                         tol.residual, "stability of " + kv.first);
+                }
+                for (const auto &c : touching)
+                {
+                    const auto *info = w.findContact(c);
+                    if (!info)
+                        continue;
+                    const Pose &now = poses[static_cast<std::size_t>(info->link)];
+                    if (!touchingBefore.count(c))
+                        soleReference[c] = now;
+                    note(r.leaf, poseDistance(soleReference[c], now), index, tol.leaf, c + " (touching)");
+                }
+                touchingBefore = touching;
+            }
+            else
+                touchingBefore.clear();
 
             // Leaf invariance.
             for (const auto &o : objects)

@@ -20,7 +20,8 @@
  *
  *  - constraints named by the graph state of each configuration (StateSpec, parsed from the
  *    names that affordance::GraphFactory gives: "free", "g > h[, g2 > h2]",
- *    "g > h | pregrasp|intersec|preplace[ : context]"):
+ *    "g > h | pregrasp|intersec|preplace[ : context]", with a standing robot's stance
+ *    " @ c1, c2" appended, and "c | intersec|presupport : context" for lifting a contact c):
  *      grasp g > h       the handle frame h coincides with the gripper frame g up to the handle
  *                        type's free motion: translation error in g's frame (fixed, axial: all
  *                        three components; long, long-axial: x and y, translation along Z free)
@@ -35,6 +36,16 @@
  *                        the smallest residual counts;
  *      pre-placement o   the same with the gap margin + δ (δ: largest clearance of o's contacts
  *                        plus largest clearance of all supports);
+ *      stance c          a standing robot's contact polygon c (its sole) placed on a surface of
+ *                        the environment (a model with a fixed root), as a placement; lifted by
+ *                        margin + δ in "c | presupport";
+ *      stability         the robot (the models that stand: a free root, documented contacts, no
+ *                        handle) statically stable on the vertices of its touching contacts,
+ *                        frictionless (thesis Eq. 2.3): min over f ≥ 0 of ‖Σ f_i (n_i; (G − P_i)
+ *                        × n_i) − (0, 0, 1, 0, 0, 0)‖, forces in units of m g, n_i minus the
+ *                        contact's outward normal, G the centre of mass of the robot's links from
+ *                        their URDF inertials — computed by solving the least squares problem on
+ *                        every subset of the contacts' columns (an enumeration, no optimizer);
  *    a residual is max(translation error [m], rotation error [rad]). Every object not held by a
  *    grasp of the state is placed (objects with a fixed root are not placed: they only must not
  *    move); in "… | preplace" the object of the pair is held and pre-placed instead;
@@ -116,9 +127,16 @@ namespace path_checker
             None,
             Pregrasp,  ///< context grasps, pair pre-grasped, its object still placed
             Intersec,  ///< context grasps + pair grasped, its object still placed
-            Preplace   ///< context grasps + pair grasped, its object pre-placed
+            Preplace,  ///< context grasps + pair grasped, its object pre-placed
+            StanceIntersec,  ///< "c | intersec : S0": S0's stance and c touch, stable on S0's contacts
+            Presupport       ///< "c | presupport : S0": S0's stance touches, c lifted by its pre-placement
         } waypoint{Waypoint::None};
         std::string gripper, handle;  ///< the way-point's pair
+        /** Standing robots: the stance contacts that touch ("model/contact", the part after " @ "),
+            and for a stance way-point the contact being lifted or landed. */
+        std::set<std::string> stance;
+        bool hasStance{false};
+        std::string contact;
         std::string name() const;     ///< a canonical name (pairs sorted by gripper)
     };
     /** \brief Parse a GraphFactory state name; throws std::invalid_argument on a malformed one. */
@@ -153,7 +171,7 @@ namespace path_checker
     {
         bool ok{false};
         std::size_t states{0};
-        /** Keys: "grasp", "pregrasp", "placement", "preplacement". */
+        /** Keys: "grasp", "pregrasp", "placement", "preplacement", "stance", "presupport", "stability". */
         std::map<std::string, ResidualStat> residuals;
         ResidualStat leaf;          ///< largest deviation from the reference relative pose
         double maxPenetration{0.0}; ///< deepest contact over all tested pairs (m)
@@ -210,6 +228,11 @@ namespace path_checker
                              bool pregrasp) const;
         double placementResidual(const std::vector<Pose> &links, const std::string &object, bool preplacement,
                                  int *supportLink = nullptr) const;
+        /** \brief Stance residual of a standing robot's contact (placed, or pre-placed) and the
+            stability residual of a robot on a set of its contacts (see the file comment); -1 for an
+            unknown contact. */
+        double stanceResidual(const std::vector<Pose> &links, const std::string &contact, bool presupport) const;
+        double stabilityResidual(const std::vector<Pose> &links, const std::set<std::string> &contacts) const;
         /** \brief Models with handles; which of them have a floating or planar root (placeable). */
         std::vector<std::string> objects() const;
         bool placeable(const std::string &object) const;

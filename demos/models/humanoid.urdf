@@ -82,21 +82,23 @@
   <material name="grey"><color rgba="0.75 0.75 0.75 1.0"/></material>
   <material name="red"><color rgba="0.70 0.10 0.10 1.0"/></material>
 
-  <!-- ================================================================ pelvis: box X +-0.10, Y +-0.13, Z 0.03 .. 0.17 (hip joint centres at z = 0, y = +-0.09) -->
+  <!-- ================================================================ pelvis: box X +-0.10, Y +-0.13, Z 0.085 .. 0.17 (hip joint centres at z = 0, y = +-0.09) -->
   <link name="pelvis">
     <inertial>
       <origin xyz="0 0 0.1" rpy="0 0 0"/>
       <mass value="8.5"/>
       <inertia ixx="0.0617667" ixy="0" ixz="0" iyy="0.0422167" iyz="0" izz="0.0762167"/>
     </inertial>
+    <!-- The box starts 8.5 cm above the hip axes: the top rim of a thigh is 7.8 cm from its hip
+         centre, so the hips can flex and roll through their whole range without touching it. -->
     <visual>
-      <origin xyz="0 0 0.1" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.26 0.14"/></geometry>
+      <origin xyz="0 0 0.1275" rpy="0 0 0"/>
+      <geometry><box size="0.2 0.26 0.085"/></geometry>
       <material name="dark"/>
     </visual>
     <collision>
-      <origin xyz="0 0 0.1" rpy="0 0 0"/>
-      <geometry><box size="0.2 0.26 0.14"/></geometry>
+      <origin xyz="0 0 0.1275" rpy="0 0 0"/>
+      <geometry><box size="0.2 0.26 0.085"/></geometry>
     </collision>
   </link>
 

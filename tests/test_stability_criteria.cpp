@@ -612,11 +612,18 @@ TEST(StabilityRegion, PathProjectionsStopWhereTheRobotWouldFall)
         model::WalkSettings ws;
         ws.step = 0.01;
         const model::WalkResult r = walker.walk(
-            path.points, projector->curve(path.points), [](const Eigen::Ref<const Eigen::VectorXd> &) { return true; },
+            path.points, projector->validatingCurve(path.points), [](const Eigen::Ref<const Eigen::VectorXd> &) { return true; },
             model::WalkOrder::Prefix, ws, [] { return false; });
         EXPECT_FALSE(r.valid());
         EXPECT_GE(r.lastValid[hinge], M_PI / 2 - 1e-3);
         EXPECT_LE(r.lastValid[hinge], M_PI / 2 + 0.02);  // within a walk step of the edge
+        // Beyond the edge the validating curve fails; the plain curve (densifying a validated path)
+        // only projects.
+        Eigen::VectorXd out(d.nq());
+        const model::PathWalker::Curve validating = projector->validatingCurve(path.points);
+        const model::PathWalker::Curve plain = projector->curve(path.points);
+        EXPECT_FALSE(validating(path.points.size() - 2, 1.0, out));
+        EXPECT_TRUE(plain(path.points.size() - 2, 1.0, out));
         path.points.pop_back();
         path.points.push_back(r.lastValid);
         for (const auto &p : path.points)
@@ -628,8 +635,6 @@ TEST(StabilityRegion, PathProjectionsStopWhereTheRobotWouldFall)
                                                        d.subtreeCenterOfMass(data, s.base, nullptr))),
                       1e-4);
         }
-        Eigen::VectorXd out(d.nq());
-        EXPECT_FALSE(projector->interpolate(path.points.back(), q1, 1.0, out));
         // Inside the region all the way: success.
         EXPECT_TRUE(projector->project(q0, q2, path)) << projection::projectorTypeName(type);
     }

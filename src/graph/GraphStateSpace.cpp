@@ -467,7 +467,7 @@ namespace ompl_manip
                 if (space_->pieceCurve(s1, s2, *ws, piece, path))
                 {
                     auto &tp = space_->transitionProjector(*ws, piece.transition);
-                    return space_->walkPiece(si_, path.points, tp.pathProjector().curve(path.points), piece.begin,
+                    return space_->walkPiece(si_, path.points, tp.pathProjector().validatingCurve(path.points), piece.begin,
                                              piece.end, s1, s2, lastValid, fraction,
                                              [&](ompl::base::State *st, double u) {
                                                  labelled(st, piece.transition);
@@ -484,7 +484,7 @@ namespace ompl_manip
                 // The curve joins s1 and s2: walked as the whole piece of itself, on the samples of its
                 // walk from the first of its two ends in lexicographic order (the same for s2 → s1).
                 auto &tp = space_->transitionProjector(*ws, T);
-                return space_->walkPiece(si_, path.points, tp.pathProjector().curve(path.points), whole.begin, whole.end,
+                return space_->walkPiece(si_, path.points, tp.pathProjector().validatingCurve(path.points), whole.begin, whole.end,
                                          s1, s2, lastValid, fraction, [&](ompl::base::State *st, double u) {
                                              labelled(st, T);
                                              space_->recordMotion(st, whole.from, whole.to, T, u);
@@ -496,7 +496,7 @@ namespace ompl_manip
             auto &tp = space_->transitionProjector(*ws, T);
             return space_->walkMotion(
                 si_, path.points, false, s1, lastValid, fraction,
-                [&tp](const std::vector<Eigen::VectorXd> &P) { return tp.pathProjector().curve(P); },
+                [&tp](const std::vector<Eigen::VectorXd> &P) { return tp.pathProjector().validatingCurve(P); },
                 [&](ompl::base::State *st, double) {
                     labelled(st, T);
                     space_->clearMotion(st);

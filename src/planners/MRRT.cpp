@@ -377,7 +377,7 @@ namespace ompl_manip
             // the middle of a long connection is found early.
             model::PathWalker &walker = pathWalker();
             return walker
-                .walk(path.points, tp.pathProjector().curve(path.points),
+                .walk(path.points, tp.pathProjector().validatingCurve(path.points),
                       [this](const Eigen::Ref<const Eigen::VectorXd> &q) { return isValid(q); },
                       model::WalkOrder::Bisection, walkSettings(), [this]() { return ptc_ && (*ptc_)(); })
                 .valid();
@@ -404,7 +404,7 @@ namespace ompl_manip
             const auto valid = [this](const Eigen::Ref<const Eigen::VectorXd> &q) { return isValid(q); };
             const auto interrupt = [this]() { return ptc_ && (*ptc_)(); };
             const model::WalkResult r =
-                walker.walk(P, tp.pathProjector().curve(P), valid, model::WalkOrder::Prefix, walkSettings(), interrupt);
+                walker.walk(P, tp.pathProjector().validatingCurve(P), valid, model::WalkOrder::Prefix, walkSettings(), interrupt);
             if (collided)
                 *collided = r.end == model::WalkEnd::Invalid;
             if (r.valid())
@@ -418,7 +418,7 @@ namespace ompl_manip
             {
                 projection::PathProjection piece;
                 if (tp.projectPath(kept.back(), r.lastValid, piece) && piece.points.size() >= 2 &&
-                    walker.walk(piece.points, tp.pathProjector().curve(piece.points), valid, model::WalkOrder::AllOrNothing,
+                    walker.walk(piece.points, tp.pathProjector().validatingCurve(piece.points), valid, model::WalkOrder::AllOrNothing,
                                 walkSettings(), interrupt)
                         .valid())
                     kept.insert(kept.end(), piece.points.begin() + 1, piece.points.end());

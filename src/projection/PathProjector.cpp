@@ -145,7 +145,7 @@ namespace ompl_manip
                                         double t, Eigen::Ref<Eigen::VectorXd> out)
         {
             space_->interpolate(a, b, t, out);
-            return projectPoint(out) && inRegions(out);
+            return projectPoint(out);
         }
 
         bool PathProjector::inRegions(const Eigen::Ref<const Eigen::VectorXd> &q)
@@ -167,6 +167,16 @@ namespace ompl_manip
             const std::vector<Eigen::VectorXd> *P = &points;
             return [this, P](std::size_t i, double t, Eigen::Ref<Eigen::VectorXd> out) {
                 return interpolate((*P)[i], (*P)[i + 1], t, out);
+            };
+        }
+
+        model::PathWalker::Curve PathProjector::validatingCurve(const std::vector<Eigen::VectorXd> &points)
+        {
+            if (regions_.empty())
+                return curve(points);
+            const std::vector<Eigen::VectorXd> *P = &points;
+            return [this, P](std::size_t i, double t, Eigen::Ref<Eigen::VectorXd> out) {
+                return interpolate((*P)[i], (*P)[i + 1], t, out) && inRegions(out);
             };
         }
 

@@ -191,7 +191,8 @@ namespace ompl_manip
                 frictionless stability criterion is zero wherever the robot can stand). Its Jacobian is
                 zero inside and jumps at the boundary, where Lemma 2.1's continuity certificate does not
                 hold; so the graph's path projections do not project onto a region but check it at
-                every point they return (PathProjector::setRegions), the way collisions are checked.
+                every IP and at every point a validating walk samples (PathProjector::setRegions,
+                validatingCurve), the way collisions are checked.
                 Single configurations (targets, goals) are still projected onto it. */
             virtual bool isRegion() const
             {

@@ -130,6 +130,11 @@ namespace ompl_manip
             /** \brief The curve through the IPs `points` (interpolate() between consecutive ones), for
                 model::PathWalker. `points` must outlive the curve. */
             model::PathWalker::Curve curve(const std::vector<Eigen::VectorXd> &points);
+            /** \brief The same curve for a walk that validates the path: a point outside the regions
+                (setRegions) fails, so the walk stops there as at a collision. Densifying a path that
+                was validated uses curve(): the regions are part of validity, like collisions, checked
+                at the walk's resolution. */
+            model::PathWalker::Curve validatingCurve(const std::vector<Eigen::VectorXd> &points);
 
             /** \brief K used for the continuity radius σ_r / K. */
             double lipschitzConstant();
@@ -177,8 +182,8 @@ namespace ompl_manip
             /** \brief Region constraints (DifferentiableFunction::isRegion, e.g. static stability) that
                 every point of the path must satisfy without being projected onto them: project()
                 keeps the IPs up to the first one outside (the result then fails: that last IP is
-                outside, its segment is where the path leaves), interpolate() fails outside, so a
-                walker along curve() stops there as at a collision and gives the valid prefix. Error
+                outside, its segment is where the path leaves), and a walk along validatingCurve()
+                stops where the path leaves them, as at a collision, giving the valid prefix. Error
                 norm within the solver's tolerance, each constraint at its right-hand side. */
             void setRegions(constraints::ConstraintSet regions)
             {

@@ -10,7 +10,9 @@
  *      lifted by the clearance, the centre of mass over the support, the forces balancing gravity
  *      recomputed here from forward kinematics). */
 #include "HumanoidScenes.h"
+#include "FunctionFiniteDifferences.h"
 #include "PathChecker.h"
+#include "PlanarHull.h"
 
 #include <ompl_manip/affordance/GraphFactory.h>
 #include <ompl_manip/constraints/NewtonRaphsonSolver.h>
@@ -36,6 +38,7 @@
 #include <vector>
 
 using namespace ompl_manip;
+using ompl_manip_tests::finiteDifferences;
 using testing::AllOf;
 using testing::HasSubstr;
 
@@ -60,38 +63,10 @@ namespace
         return s.device->subtreeCenterOfMass(data, s.pelvis, nullptr);
     }
 
-    /** Whether the point (x, y) lies in the convex hull of the given points' (x, y) (2-D hull by
-        Andrew's monotone chain, then a side test on every edge), with a margin. */
-    bool insideHull(std::vector<Eigen::Vector2d> p, const Eigen::Vector2d &x, double margin)
+    /** Whether (x, y) lies in the convex hull of the points' (x, y), within a margin. */
+    bool insideHull(const std::vector<Eigen::Vector2d> &p, const Eigen::Vector2d &x, double margin)
     {
-        std::sort(p.begin(), p.end(), [](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
-            return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-        });
-        auto cross = [](const Eigen::Vector2d &o, const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
-            return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-        };
-        std::vector<Eigen::Vector2d> h(2 * p.size());
-        std::size_t k = 0;
-        for (std::size_t i = 0; i < p.size(); ++i)
-        {
-            while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0)
-                --k;
-            h[k++] = p[i];
-        }
-        for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;)
-        {
-            while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0)
-                --k;
-            h[k++] = p[i];
-        }
-        h.resize(k - 1);
-        for (std::size_t i = 0; i < h.size(); ++i)
-        {
-            const Eigen::Vector2d e = h[(i + 1) % h.size()] - h[i];
-            if (cross(h[i], h[(i + 1) % h.size()], x) / e.norm() < -margin)
-                return false;
-        }
-        return true;
+        return ompl_manip_tests::insideMargin(ompl_manip_tests::convexHull(p), x) >= -margin;
     }
 
     std::vector<Eigen::Vector2d> xy(const std::vector<Eigen::Vector3d> &v)
@@ -100,22 +75,6 @@ namespace
         for (const auto &p : v)
             out.emplace_back(p.x(), p.y());
         return out;
-    }
-
-    Eigen::MatrixXd finiteDifferences(const constraints::DifferentiableFunction &f, const model::ConfigurationSpace &space,
-                                      const Eigen::VectorXd &q, double h = 1e-6)
-    {
-        Eigen::MatrixXd J(f.outputSize(), space.nv());
-        Eigen::VectorXd qp(q.size()), qm(q.size());
-        for (int k = 0; k < space.nv(); ++k)
-        {
-            Eigen::VectorXd v = Eigen::VectorXd::Zero(space.nv());
-            v[k] = h;
-            space.integrate(q, v, qp);
-            space.integrate(q, -v, qm);
-            J.col(k) = (f.value(qp) - f.value(qm)) / (2.0 * h);
-        }
-        return J;
     }
 
     affordance::GraphFactory factoryOf(const demos::HumanoidStairsScene &s)

@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include "PlanarHull.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -195,46 +197,6 @@ namespace
         return Eigen::Vector3d::Zero();
     }
 
-    /* Convex hull (counter-clockwise) of points in the plane, Andrew's monotone chain. */
-    std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p)
-    {
-        std::sort(p.begin(), p.end(), [](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
-            return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-        });
-        auto cross = [](const Eigen::Vector2d &o, const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
-            return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-        };
-        std::vector<Eigen::Vector2d> h(2 * p.size());
-        std::size_t k = 0;
-        for (std::size_t i = 0; i < p.size(); ++i)
-        {
-            while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0)
-                --k;
-            h[k++] = p[i];
-        }
-        for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;)
-        {
-            while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0)
-                --k;
-            h[k++] = p[i];
-        }
-        h.resize(k - 1);
-        return h;
-    }
-
-    /* Signed distance of a point inside a counter-clockwise convex polygon to its nearest edge
-       (negative outside). */
-    double insideMargin(const std::vector<Eigen::Vector2d> &hull, const Eigen::Vector2d &x)
-    {
-        double margin = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < hull.size(); ++i)
-        {
-            const Eigen::Vector2d a = hull[i], b = hull[(i + 1) % hull.size()], e = (b - a).normalized();
-            margin = std::min(margin, e.x() * (x - a).y() - e.y() * (x - a).x());
-        }
-        return margin;
-    }
-
     /* The support polygon (the hull of the sole corners, projected on z = 0). */
     std::vector<Eigen::Vector2d> supportPolygon(const std::vector<Eigen::Vector3d> &a,
                                                 const std::vector<Eigen::Vector3d> &b)
@@ -243,7 +205,7 @@ namespace
         for (const auto *corners : {&a, &b})
             for (const auto &v : *corners)
                 points.push_back(v.head<2>());
-        return convexHull(points);
+        return ompl_manip_tests::convexHull(points);
     }
 
     /* The grasp frame of one arm in the pelvis frame, from the numbers of humanoid.urdf / .srdf:
@@ -407,7 +369,7 @@ TEST(HumanoidModel, StandPoseSolesFlatOnTheFloorAndComOverTheSupport)
     const auto hull = supportPolygon(corners["left_foot"], corners["right_foot"]);
     EXPECT_EQ(hull.size(), 4u);
     EXPECT_NEAR(data.com.y(), 0.0, 1e-12);
-    EXPECT_GT(insideMargin(hull, data.com.head<2>()), 0.05) << "COM " << data.com.transpose();
+    EXPECT_GT(ompl_manip_tests::insideMargin(hull, data.com.head<2>()), 0.05) << "COM " << data.com.transpose();
     EXPECT_GT(data.com.z(), kStandPelvisHeight);
     EXPECT_LT(data.com.z(), kStandPelvisHeight + 0.18);
 }
@@ -627,7 +589,7 @@ TEST(HumanoidModel, StandsOnStepOneAndStepsUpFromTheFloor)
     model::DeviceData robot(*alone.device);
     alone.device->forwardKinematics(configuration(*alone.device, p), robot);
     alone.device->centerOfMass(robot, false);
-    EXPECT_GT(insideMargin(supportPolygon(left, right), robot.com.head<2>()), 0.05) << "COM " << robot.com.transpose();
+    EXPECT_GT(ompl_manip_tests::insideMargin(supportPolygon(left, right), robot.com.head<2>()), 0.05) << "COM " << robot.com.transpose();
 
     // Control: the pelvis 2 cm lower, the right leg recomputed to stay on the floor: the left
     // sole is 2 cm into step 1.

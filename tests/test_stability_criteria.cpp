@@ -14,6 +14,8 @@
  *  (d) the two-level hierarchy of Sec. 2.3.2: the contacts at level 0, stability at level 1,
  *      solved by the Newton-Raphson solver from unstable configurations, the result checked by
  *      hand (G above the support) and by the enumeration of (b). */
+#include "FunctionFiniteDifferences.h"
+
 #include <ompl_manip/constraints/Functions.h>
 #include <ompl_manip/constraints/NewtonRaphsonSolver.h>
 #include <ompl_manip/model/Device.h>
@@ -39,6 +41,7 @@ using stability::ComAboveCenter;
 using stability::ComAboveLine;
 using stability::ContactPoint;
 using stability::StaticEquilibrium;
+using ompl_manip_tests::finiteDifferences;
 
 namespace
 {
@@ -106,24 +109,6 @@ namespace
             for (double y : {-0.2, 0.2})
                 c.push_back({s.base, Eigen::Vector3d(x, y, -0.1), Eigen::Vector3d::UnitZ()});
         return c;
-    }
-
-    /** Central finite differences of f through the configuration space (outputs are vectors). */
-    Eigen::MatrixXd finiteDifferences(const constraints::DifferentiableFunction &f, const model::ConfigurationSpace &space,
-                                      const Eigen::VectorXd &q, double h = 1e-6)
-    {
-        const int m = f.outputSize(), nv = space.nv();
-        Eigen::MatrixXd J(m, nv);
-        Eigen::VectorXd qp(q.size()), qm(q.size());
-        for (int k = 0; k < nv; ++k)
-        {
-            Eigen::VectorXd v = Eigen::VectorXd::Zero(nv);
-            v[k] = h;
-            space.integrate(q, v, qp);
-            space.integrate(q, -v, qm);
-            J.col(k) = (f.value(qp) - f.value(qm)) / (2.0 * h);
-        }
-        return J;
     }
 
     /** World position of a point of a link, from forward kinematics. */

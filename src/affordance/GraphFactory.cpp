@@ -135,10 +135,7 @@ namespace ompl_manip
                 handles_.push_back({name, modelName, frames.handles[i], h.clearance, h.type});
                 handleNames_.push_back(name);
             }
-            const int root = device_->findJoint(modelName + "/root_joint");
-            const bool freeRoot = root >= 0 && (device_->joints()[static_cast<std::size_t>(root)].type == model::JointType::Floating ||
-                                                device_->joints()[static_cast<std::size_t>(root)].type == model::JointType::Planar);
-            if (freeRoot && doc.handles.empty() && !doc.contacts.empty())
+            if (hasFreeRoot(modelName) && doc.handles.empty() && !doc.contacts.empty())
             {
                 // A standing robot: its contacts are where it touches the environment, not supports.
                 for (std::size_t i = 0; i < doc.contacts.size(); ++i)
@@ -337,13 +334,18 @@ namespace ompl_manip
             return base + " @ " + contacts;
         }
 
-        bool GraphFactory::placeable(const std::string &object) const
+        bool GraphFactory::hasFreeRoot(const std::string &modelName) const
         {
-            const int j = device_->findJoint(object + "/root_joint");
+            const int j = device_->findJoint(modelName + "/root_joint");
             if (j < 0)
                 return false;
             const auto type = device_->joints()[static_cast<std::size_t>(j)].type;
-            return (type == model::JointType::Floating || type == model::JointType::Planar) && !standing(object);
+            return type == model::JointType::Floating || type == model::JointType::Planar;
+        }
+
+        bool GraphFactory::placeable(const std::string &object) const
+        {
+            return hasFreeRoot(object) && !standing(object);
         }
 
         GraspConstraints GraphFactory::graspConstraints(const std::string &gripper, const std::string &handle) const

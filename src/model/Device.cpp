@@ -448,10 +448,10 @@ namespace ompl_manip
                 // Inside the subtree: the joint moves its child's subtree. Above it (an ancestor of
                 // `link`): the whole subtree. Elsewhere: nothing.
                 int a = joint.childLink;
-                while (a >= 0 && a != link)
+                while (link != 0 && a >= 0 && a != link)  // link 0, the world: every joint is inside
                     a = links_[static_cast<std::size_t>(a)].parentLink;
                 int moved = -1;
-                if (a == link)
+                if (link == 0 || a == link)
                     moved = joint.childLink;
                 else
                 {

@@ -1440,30 +1440,18 @@ namespace path_checker
                         std::max(c.model == object ? objectClearance : supportClearance, c.clearance);
             const double target = placementMargin + (pre ? objectClearance + supportClearance : 0.0);
             double best = std::numeric_limits<double>::infinity();
+            auto support = [&](const ContactInfo &S) { return S.model != object && !standing(S.model); };
             for (const auto &M : contacts)
             {
                 if (M.model != object)
                     continue;
-                const Pose &PM = poses[static_cast<std::size_t>(M.link)];
-                const Eigen::Vector3d cM = PM * M.centroid, nM = PM.linear() * M.normal;
-                for (const auto &S : contacts)
+                int link = -1;
+                const double r = polygonResidual(poses, M, target, support, &link);
+                if (r < best)
                 {
-                    if (S.model == object || standing(S.model))
-                        continue;
-                    const Pose &PS = poses[static_cast<std::size_t>(S.link)];
-                    const Eigen::Vector3d cS = PS * S.centroid, nS = PS.linear() * S.normal;
-                    std::vector<Eigen::Vector3d> v;
-                    for (const auto &x : S.vertices)
-                        v.push_back(PS * x);
-                    const double height = (cM - cS).dot(nS);
-                    const Eigen::Vector3d projected = cM - height * nS;
-                    const double r = std::max({angleBetween(nM, -nS), std::abs(height - target), outsideDistance(projected, v, nS)});
-                    if (r < best)
-                    {
-                        best = r;
-                        if (supportLink)
-                            *supportLink = S.link;
-                    }
+                    best = r;
+                    if (supportLink)
+                        *supportLink = link;
                 }
             }
             return std::isfinite(best) ? best : -1.0;

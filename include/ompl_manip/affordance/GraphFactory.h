@@ -193,6 +193,8 @@ namespace ompl_manip
             }
 
         private:
+            /** Whether the model's root joint is floating or planar. */
+            bool hasFreeRoot(const std::string &modelName) const;
             struct GripperEntry
             {
                 std::string name, model;

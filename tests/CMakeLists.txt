@@ -150,6 +150,9 @@ target_link_libraries(test_humanoid_stability PRIVATE ompl_manip_demo_scenes omp
 # Goals given by object poses (graph/GoalRegion.h): sampling, validation, plans through OMPL.
 ompl_manip_add_test(test_goal_region test_goal_region.cpp)
 target_link_libraries(test_goal_region PRIVATE ompl_manip_test_planning)
+# A standing robot's goal region reached within its feet's leaf (MRRT::setGoalInLeaf).
+ompl_manip_add_test(test_humanoid_planning test_humanoid_planning.cpp)
+target_link_libraries(test_humanoid_planning PRIVATE ompl_manip_test_planning)
 # The thesis's experiments as scenario files: the files and graphs, and (slow) one plan of each.
 ompl_manip_add_test(test_thesis_scenarios test_thesis_scenarios.cpp)
 target_link_libraries(test_thesis_scenarios PRIVATE ompl_manip_test_planning)

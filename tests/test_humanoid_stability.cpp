@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -323,6 +324,17 @@ TEST(HumanoidScenario, StairsLoadsWithItsStancesAndRefusesBadStances)
                 AllOf(HasSubstr("goal.stance[1]"), HasSubstr("given twice")));
     EXPECT_THAT(scenarioError(replaced(text, "stance: [humanoid/left_foot, humanoid/right_foot]", "stance: []"), true),
                 AllOf(HasSubstr("goal.stance"), HasSubstr("no contact of the standing robot 'humanoid'")));
+    // locked_joints: the arms and the head held (36 - 16 coordinates); a bad lock names the key,
+    // the joint and the value.
+    EXPECT_EQ(world.device()->nq(), 20);
+    EXPECT_EQ(world.device()->joints()[static_cast<std::size_t>(world.device()->findJoint("humanoid/left_elbow"))].nq, 0);
+    EXPECT_THAT(scenarioError(replaced(text, "left_elbow: -0.3,", "left_elbo: -0.3,"), true),
+                AllOf(HasSubstr("models[0].locked_joints"), HasSubstr("locked joint 'left_elbo'"), HasSubstr("-0.3"),
+                      HasSubstr("is not a joint of the model")));
+    EXPECT_THAT(scenarioError(replaced(text, "left_elbow: -0.3,", "left_elbow: 0.3,"), true),
+                AllOf(HasSubstr("locked joint 'left_elbow' value 0.3"), HasSubstr("outside its <limit> [-2.4, 0]")));
+    EXPECT_THAT(scenarioError(replaced(text, "left_elbow: -0.3,", "left_elbow: [1],"), false),
+                HasSubstr("models[0].locked_joints.left_elbow"));
     // A start that does not stand: the pelvis 5 cm too high (the soles off the floor).
     EXPECT_THAT(scenarioError(replaced(text, "xyz: [0.0, 0, 0.6456236277]", "xyz: [0.0, 0, 0.6956236277]"), true),
                 AllOf(HasSubstr("start"), HasSubstr("satisfies no state of the graph"),
@@ -391,11 +403,37 @@ TEST(HumanoidChecker, StancesStabilityAndStillSolesCheckedIndependently)
         // Same model files, same configuration layout: the stairs scene's device has the humanoid
         // first too, but the stairs there sit at another place; only the robot matters here.
         const std::set<std::string> stanceBoth{kLeft, kRight}, stanceLeft{kLeft};
+        // The scenario locks the arms and the head (locked_joints): the scene's configuration takes
+        // the path's coordinates joint by joint and the locked joints' values.
+        std::map<std::string, double> locked;
+        for (const auto &m : world.scenario().models)
+            for (const auto &l : m.lockedJoints)
+                locked[m.name + "/" + l.first] = l.second;
+        ASSERT_FALSE(locked.empty());
+        auto sceneConfiguration = [&](const Eigen::VectorXd &q) {
+            Eigen::VectorXd x = s.stand;
+            for (const auto &j : s.device->joints())
+            {
+                if (j.nq == 0)
+                    continue;
+                const int k = d.findJoint(j.name);
+                if (k >= 0 && d.joints()[static_cast<std::size_t>(k)].nq == j.nq)
+                    x.segment(j.iq, j.nq) = q.segment(d.joints()[static_cast<std::size_t>(k)].iq, j.nq);
+                else
+                {
+                    EXPECT_EQ(j.nq, 1) << j.name;
+                    EXPECT_TRUE(locked.count(j.name)) << j.name;
+                    x[j.iq] = locked[j.name];
+                }
+            }
+            return x;
+        };
         for (std::size_t i = 0; i < path.size(); i += 7)
         {
             const auto poses = checker.forwardKinematics(path[i].q);
-            EXPECT_NEAR(checker.stabilityResidual(poses, stanceBoth), both.value(path[i].q)[0], 1e-6);
-            EXPECT_NEAR(checker.stabilityResidual(poses, stanceLeft), left.value(path[i].q)[0], 1e-6);
+            const Eigen::VectorXd x = sceneConfiguration(path[i].q);
+            EXPECT_NEAR(checker.stabilityResidual(poses, stanceBoth), both.value(x)[0], 1e-6);
+            EXPECT_NEAR(checker.stabilityResidual(poses, stanceLeft), left.value(x)[0], 1e-6);
         }
     }
 

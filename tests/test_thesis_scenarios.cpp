@@ -39,7 +39,8 @@ namespace
     {
         return {{"rearrange_1_shift", 9, 29, 1},         {"rearrange_2_swap", 9, 29, 1},
                 {"rearrange_3_swap_two_arms", 31, 109, 1}, {"rearrange_4_permute_three", 67, 244, 1},
-                {"drawer", 12, 42, 1},                    {"placard", 23, 80, 1}};
+                {"drawer", 12, 42, 1},                    {"placard", 23, 80, 1},
+                {"humanoid_placard", 97, 394, 1}};
     }
 
     std::string caseName(const testing::TestParamInfo<Case> &info)

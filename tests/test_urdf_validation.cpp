@@ -422,3 +422,78 @@ TEST(UrdfRobotName, ReadsTheRobotName)
     EXPECT_THROW(urdfRobotName(path), std::runtime_error);
     EXPECT_EQ(urdfRobotName(std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/ur5.urdf"), "ur5");
 }
+
+/* --------------------------------------------------------------------------- locked joints */
+
+namespace
+{
+    /* a -(j1 revolute z, at x 0.5)- b -(j2 prismatic x)- c -(j3 continuous y, at z 0.2)- d. */
+    std::string lockableChain()
+    {
+        return robot(R"(<link name="a"/><link name="b"/><link name="c"/><link name="d"/>
+<joint name="j1" type="revolute"><parent link="a"/><child link="b"/><origin xyz="0.5 0 0"/><axis xyz="0 0 1"/>)" + LIMIT +
+                     R"(</joint>
+<joint name="j2" type="prismatic"><parent link="b"/><child link="c"/><axis xyz="1 0 0"/>)" + LIMIT + R"(</joint>
+<joint name="j3" type="continuous"><parent link="c"/><child link="d"/><origin xyz="0 0 0.2"/><axis xyz="0 1 0"/></joint>
+<joint name="j4" type="fixed"><parent link="a"/><child link="e"/></joint><link name="e"/>)");
+    }
+
+    std::string lockError(const LockedJoints &locked)
+    {
+        DeviceBuilder builder;
+        try
+        {
+            builder.addUrdfModelFromString("m", lockableChain(), RootJoint(), ".", SOURCE, locked);
+            ADD_FAILURE() << "accepted";
+        }
+        catch (const std::runtime_error &e)
+        {
+            EXPECT_EQ(builder.device().findLink("m/a"), -1);  // left as it was
+            return e.what();
+        }
+        return "";
+    }
+}  // namespace
+
+TEST(UrdfLockedJoints, ALockedJointIsFixedAtItsValue)
+{
+    DeviceBuilder locked, free;
+    ASSERT_NO_THROW(locked.addUrdfModelFromString("m", lockableChain(), RootJoint(), ".", SOURCE, {{"j1", 0.4}, {"j2", 0.3}}));
+    ASSERT_NO_THROW(free.addUrdfModelFromString("m", lockableChain(), RootJoint(), ".", SOURCE));
+    const Device &dl = locked.device(), &df = free.device();
+    EXPECT_EQ(df.nv(), 3);
+    EXPECT_EQ(dl.nv(), 1);  // j3 only
+    EXPECT_EQ(dl.findJoint("m/j3") >= 0 && dl.joints()[static_cast<std::size_t>(dl.findJoint("m/j3"))].nq > 0, true);
+    EXPECT_EQ(dl.joints()[static_cast<std::size_t>(dl.findJoint("m/j1"))].nq, 0);
+    DeviceData a(dl), b(df);
+    for (double q3 : {-2.0, 0.0, 0.7})
+    {
+        Eigen::VectorXd ql = dl.configurationSpace().neutral(), qf = df.configurationSpace().neutral();
+        ql[dl.joints()[static_cast<std::size_t>(dl.findJoint("m/j3"))].iq] = std::cos(q3);  // continuous: (cos, sin)
+        ql[dl.joints()[static_cast<std::size_t>(dl.findJoint("m/j3"))].iq + 1] = std::sin(q3);
+        const Joint &j1 = df.joints()[static_cast<std::size_t>(df.findJoint("m/j1"))];
+        const Joint &j2 = df.joints()[static_cast<std::size_t>(df.findJoint("m/j2"))];
+        const Joint &j3 = df.joints()[static_cast<std::size_t>(df.findJoint("m/j3"))];
+        qf[j1.iq] = 0.4;
+        qf[j2.iq] = 0.3;
+        qf[j3.iq] = std::cos(q3);
+        qf[j3.iq + 1] = std::sin(q3);
+        dl.forwardKinematics(ql, a);
+        df.forwardKinematics(qf, b);
+        const auto &pl = a.linkPoses[static_cast<std::size_t>(dl.findLink("m/d"))];
+        const auto &pf = b.linkPoses[static_cast<std::size_t>(df.findLink("m/d"))];
+        EXPECT_LT((pl.p - pf.p).norm(), 1e-12);
+        EXPECT_LT((pl.R - pf.R).norm(), 1e-12);
+        // By hand: d's origin at (0.5, 0, 0) + Rz(0.4) (0.3, 0, 0.2).
+        EXPECT_LT((pl.p - Eigen::Vector3d(0.5 + 0.3 * std::cos(0.4), 0.3 * std::sin(0.4), 0.2)).norm(), 1e-12);
+    }
+}
+
+TEST(UrdfLockedJoints, BadLocksNameTheJointAndTheValue)
+{
+    EXPECT_THAT(lockError({{"j9", 0.1}}), AllOf(HasSubstr("locked joint 'j9'"), HasSubstr("0.1"), HasSubstr("is not a joint")));
+    EXPECT_THAT(lockError({{"j1", 1.5}}),
+                AllOf(HasSubstr("locked joint 'j1' value 1.5"), HasSubstr("outside its <limit> [-1, 1]")));
+    EXPECT_THAT(lockError({{"j4", 0.0}}), AllOf(HasSubstr("locked joint 'j4'"), HasSubstr("only revolute, continuous and prismatic")));
+    EXPECT_THAT(lockError({{"j3", std::nan("")}}), HasSubstr("locked joint 'j3' value"));
+}

@@ -15,6 +15,12 @@ models:
     documentation: ../../demos/models/humanoid.srdf
     root_joint: floating
     bounds: {lower: [-0.5, -0.5, 0.4], upper: [1.2, 0.5, 1.1]}
+    # Arms and head held in the stand pose (climbing is the legs' work): 20 coordinates planned, not 36.
+    locked_joints: {neck_yaw: 0, neck_pitch: 0,
+                    left_shoulder_pitch: 0, left_shoulder_roll: 0.15, left_shoulder_yaw: 0, left_elbow: -0.3,
+                    left_wrist_yaw: 0, left_wrist_pitch: 0, left_wrist_roll: 0,
+                    right_shoulder_pitch: 0, right_shoulder_roll: -0.15, right_shoulder_yaw: 0, right_elbow: -0.3,
+                    right_wrist_yaw: 0, right_wrist_pitch: 0, right_wrist_roll: 0}
   - name: floor
     urdf: ../../demos/models/floor.urdf
     documentation: ../../demos/models/floor.srdf
@@ -27,9 +33,7 @@ models:
 graph: {stability: static_equilibrium, max_points_per_unit_length: 200}   # feet placements through 6-joint legs: 60 to 90 certified IPs per unit length (measured)
 start:
   joints: {humanoid/left_hip_pitch: -0.35, humanoid/left_knee: 0.7, humanoid/left_ankle_pitch: -0.35,
-           humanoid/right_hip_pitch: -0.35, humanoid/right_knee: 0.7, humanoid/right_ankle_pitch: -0.35,
-           humanoid/left_shoulder_roll: 0.15, humanoid/right_shoulder_roll: -0.15,
-           humanoid/left_elbow: -0.3, humanoid/right_elbow: -0.3}
+           humanoid/right_hip_pitch: -0.35, humanoid/right_knee: 0.7, humanoid/right_ankle_pitch: -0.35}
   objects:
     humanoid: {xyz: [0.0, 0, 0.6456236277], rpy: [0, 0, 0]}   # soles 2 mm (the placement margin) above the floor
 goal:
@@ -37,7 +41,7 @@ goal:
   objects:
     humanoid: {xyz: [0.73, 0, 0.8456236277], rpy: [0, 0, 0]}  # both soles on the second step
 planners:
-  - {name: MRRT_waypoint, type: MRRT, graph: waypoint, parameters: {state_bias: 1}}
+  - {name: MRRT_waypoint, type: MRRT, graph: waypoint, parameters: {state_bias: 1, range: 0.5, local_targets: 1}}
   - {name: MRRT_states, type: MRRT, graph: states, parameters: {state_bias: 1}}
   - {name: MRRT_none, type: MRRT, graph: none, parameters: {state_bias: 1}}
   - {name: RRTConnect_none, type: RRTConnect, graph: none}

@@ -397,12 +397,36 @@ namespace ompl_manip
         }
 
         // ------------------------------------------------------------------ TransitionProjector
+        namespace
+        {
+            constraints::ConstraintSet withExtraConstraints(const ConstraintGraph &graph, int transition,
+                                                            const constraints::ConstraintSet &extra,
+                                                            std::vector<std::size_t> *param, std::vector<std::size_t> *crossing)
+            {
+                constraints::ConstraintSet set = graph.targetSet(transition, param, crossing);
+                if (extra.empty())
+                    return set;
+                if (extra.nq() != graph.space()->nq())
+                    throw std::invalid_argument("TransitionProjector: transition '" + graph.transition(transition).name +
+                                                "': extra target constraints of input size " + std::to_string(extra.nq()) +
+                                                " on a configuration space of size " + std::to_string(graph.space()->nq()));
+                for (std::size_t i = 0; i < extra.size(); ++i)
+                {
+                    const std::size_t k = set.add(extra.constraint(i), 0);
+                    set.setRightHandSide(k, extra.rightHandSide(i));
+                }
+                return set;
+            }
+        }  // namespace
+
         TransitionProjector::TransitionProjector(const ConstraintGraph &graph, int transition, projection::ProjectorType type,
                                                  projection::ProjectorSettings projectorSettings,
-                                                 constraints::SolverSettings solverSettings)
+                                                 constraints::SolverSettings solverSettings,
+                                                 const constraints::ConstraintSet &extraTarget)
           : graph_(&graph)
           , transition_(transition)
-          , target_(graph.space(), graph.targetSet(transition, &targetParam_, &targetCrossing_), solverSettings)
+          , target_(graph.space(), withExtraConstraints(graph, transition, extraTarget, &targetParam_, &targetCrossing_),
+                    solverSettings)
         {
             // Region constraints (static stability) are checked along the path, not projected onto
             // (DifferentiableFunction::isRegion); the parametrization entries are renumbered.

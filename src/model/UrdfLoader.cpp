@@ -564,8 +564,9 @@ namespace ompl_manip
         class UrdfLoader
         {
         public:
-            UrdfLoader(Device &device, const std::string &name, const std::string &source, const std::string &baseDir)
-              : device_(device), name_(name), source_(source), baseDir_(baseDir)
+            UrdfLoader(Device &device, const std::string &name, const std::string &source, const std::string &baseDir,
+                       const LockedJoints &locked)
+              : device_(device), name_(name), source_(source), baseDir_(baseDir), locked_(locked)
             {
             }
 
@@ -685,6 +686,9 @@ namespace ompl_manip
                 if (added != checker.links.size())
                     fail(std::to_string(added) + " links are reachable from the root link '" + rootLink->name +
                          "', the file has " + std::to_string(checker.links.size()));
+                for (const auto &l : locked_)
+                    if (!lockedUsed_.count(l.first))
+                        fail("locked joint '" + l.first + "' (value " + util::shortestDecimal(l.second) + ") is not a joint of the model");
             }
 
         private:
@@ -845,6 +849,35 @@ namespace ompl_manip
                         fail("joint '" + ujoint.name + "' has a zero <axis>");
                     j.axis = axis / n;
                 }
+                const auto lock = locked_.find(ujoint.name);
+                if (lock != locked_.end())
+                {
+                    // A locked joint: fixed, its motion at the value folded into its origin.
+                    const double v = lock->second;
+                    lockedUsed_.insert(ujoint.name);
+                    if (j.type != JointType::Revolute && j.type != JointType::Continuous && j.type != JointType::Prismatic)
+                        fail("locked joint '" + ujoint.name + "' (value " + util::shortestDecimal(v) + ") is " + jointTypeName(j.type) +
+                             ": only revolute, continuous and prismatic joints can be locked");
+                    if (!std::isfinite(v) || (lower.size() == 1 && (v < lower[0] || v > upper[0])))
+                    {
+                        std::ostringstream msg;
+                        msg << "locked joint '" << ujoint.name << "' value " << util::shortestDecimal(v);
+                        if (lower.size() == 1)
+                            msg << " is outside its <limit> [" << lower[0] << ", " << upper[0] << "]";
+                        else
+                            msg << " is not a finite number";
+                        fail(msg.str());
+                    }
+                    Transform motion;
+                    if (j.type == JointType::Prismatic)
+                        motion.p = j.axis * v;
+                    else
+                        motion.R = Eigen::AngleAxisd(v, j.axis).toRotationMatrix();
+                    j.origin = j.origin * motion;
+                    j.type = JointType::Fixed;
+                    lower.resize(0);
+                    upper.resize(0);
+                }
                 const int childIndex = addLink(*findChild(ujoint));
                 j.childLink = childIndex;
                 addJoint(j, lower, upper);
@@ -893,6 +926,8 @@ namespace ompl_manip
             Device &device_;
             std::string name_, source_, baseDir_;
             std::map<std::string, const urdf::Link *> linksByName_;
+            const LockedJoints &locked_;
+            std::set<std::string> lockedUsed_;
         };
     }  // namespace model
 }  // namespace ompl_manip
@@ -903,14 +938,14 @@ namespace ompl_manip
     {
         void DeviceBuilder::addUrdfModelFromString(const std::string &name, const std::string &urdfXml,
                                                    const RootJoint &root, const std::string &baseDirectory,
-                                                   const std::string &sourceName)
+                                                   const std::string &sourceName, const LockedJoints &locked)
         {
             // All or nothing: a model that fails half-way leaves the device as it was.
             Device &device = current();
             Device backup = device;
             try
             {
-                UrdfLoader(device, name, sourceName, baseDirectory).load(urdfXml, root);
+                UrdfLoader(device, name, sourceName, baseDirectory, locked).load(urdfXml, root);
             }
             catch (...)
             {
@@ -919,7 +954,8 @@ namespace ompl_manip
             }
         }
 
-        void DeviceBuilder::addUrdfModel(const std::string &name, const std::string &urdfFile, const RootJoint &root)
+        void DeviceBuilder::addUrdfModel(const std::string &name, const std::string &urdfFile, const RootJoint &root,
+                                         const LockedJoints &locked)
         {
             std::ifstream in(urdfFile, std::ios::binary);
             if (!in)
@@ -927,7 +963,7 @@ namespace ompl_manip
             std::stringstream buffer;
             buffer << in.rdbuf();
             const std::string base = boost::filesystem::path(urdfFile).parent_path().string();
-            addUrdfModelFromString(name, buffer.str(), root, base.empty() ? std::string(".") : base, urdfFile);
+            addUrdfModelFromString(name, buffer.str(), root, base.empty() ? std::string(".") : base, urdfFile, locked);
         }
 
         std::string urdfRobotName(const std::string &urdfFile)

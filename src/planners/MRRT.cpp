@@ -1,5 +1,7 @@
 #include "ompl_manip/planners/MRRT.h"
 
+#include "ompl_manip/graph/GoalRegion.h"
+
 #include <ompl/base/goals/GoalLazySamples.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/tools/config/SelfConfig.h>
@@ -8,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <deque>
 #include <iomanip>
@@ -35,6 +38,9 @@ namespace ompl_manip
             /** Default extension range along loop transitions, as a fraction of the space's extent
                 (measured on the planar, bottle and trivial problems, see bench_mrrt). */
             constexpr double defaultRangeFraction = 0.05;
+            /** Leaf connections: leaf values this close are candidates (connect() then checks the leaf at the
+                solver's tolerance): a leaf reached by crossing is the other's within that tolerance. */
+            constexpr double leafMatchTolerance = 1e-3;
         }  // namespace
 
         MRRT::MRRT(const ompl::base::SpaceInformationPtr &si) : ompl::base::Planner(si, "MRRT")
@@ -52,6 +58,10 @@ namespace ompl_manip
                                                 &MRRT::getConnectionAttempts, "0:1:20");
             Planner::declareParam<unsigned int>("goal_root_interval", this, &MRRT::setGoalRootInterval,
                                                 &MRRT::getGoalRootInterval, "0:10:100000");
+            Planner::declareParam<bool>("nearest_crossing", this, &MRRT::setNearestCrossing, &MRRT::getNearestCrossing, "0,1");
+            Planner::declareParam<bool>("leaf_connections", this, &MRRT::setLeafConnections, &MRRT::getLeafConnections,
+                                        "0,1");
+            Planner::declareParam<bool>("goal_in_leaf", this, &MRRT::setGoalInLeaf, &MRRT::getGoalInLeaf, "0,1");
             Planner::declareParam<double>("state_bias", this, &MRRT::setStateBias, &MRRT::getStateBias, "0.:0.1:1.");
             Planner::declareParam<std::string>("projector", this, &MRRT::setProjector, &MRRT::getProjector,
                                                "progressive,global,hermite,pointwise");
@@ -151,6 +161,18 @@ namespace ompl_manip
                     tracked_.push_back(c);
             }
             statistics_.assign(g.transitionCount(), TransitionStatistics());
+            loopOf_.assign(g.stateCount(), -1);
+            for (std::size_t i = 0; i < g.stateCount(); ++i)
+                for (int t : g.state(static_cast<int>(i)).outgoing)
+                {
+                    const auto &T = g.transition(t);
+                    if (T.origin == static_cast<int>(i) && T.destination == T.origin && T.state == T.origin &&
+                        !T.isWaypoint() && !T.isCrossedFoliation() && !T.internal)
+                    {
+                        loopOf_[i] = t;
+                        break;
+                    }
+                }
         }
 
         void MRRT::freeMemory()
@@ -183,6 +205,8 @@ namespace ompl_manip
             for (auto &s : statistics_)
                 s = TransitionStatistics();
             progressIterations_ = 0;
+            goalLeafAttempts_ = 0;
+            goalLeafSuccesses_ = 0;
             progressAttempts_ = 0;
             progressConnections_ = 0;
         }
@@ -215,6 +239,21 @@ namespace ompl_manip
         void MRRT::index(Component *c, Node *n)
         {
             c->nn->add(n);
+            if (leafConnections_)
+            {
+                const int loop = n->graphState >= 0 && static_cast<std::size_t>(n->graphState) < loopOf_.size()
+                                     ? loopOf_[static_cast<std::size_t>(n->graphState)]
+                                     : -1;
+                if (loop >= 0)
+                {
+                    if (!n->leafKnown)
+                    {
+                        n->leaf = space_->graph().leafOf(loop, space_->configuration(n->state), functions_);
+                        n->leafKnown = true;
+                    }
+                    c->inState[n->graphState].push_back(n);
+                }
+            }
             auto &slot = c->byState[n->graphState];
             if (!slot)
                 slot = newNearestNeighbors();
@@ -364,6 +403,81 @@ namespace ompl_manip
             return *slot;
         }
 
+        void MRRT::prepareGoalLeaves(const ompl::base::Goal *goal)
+        {
+            goalLeaves_.clear();
+            const auto *region = dynamic_cast<const graph::GraphGoalRegion *>(goal);
+            if (!goalInLeaf_ || !region)
+                return;
+            const auto &g = space_->graph();
+            for (const auto &d : region->regions())
+            {
+                const int s = g.findState(d.state);
+                if (s < 0)
+                    continue;
+                int loop = -1;
+                for (int t : g.state(s).outgoing)
+                {
+                    const auto &T = g.transition(t);
+                    if (T.origin == s && T.destination == s && T.state == s && !T.isWaypoint() && !T.isCrossedFoliation() &&
+                        !T.internal)
+                    {
+                        loop = t;
+                        break;
+                    }
+                }
+                if (loop < 0)
+                    continue;
+                GoalLeaf gl;
+                gl.state = s;
+                gl.loop = loop;
+                gl.reference = d.reference;
+                gl.fixed = d.fixed;
+                gl.projector = std::make_unique<graph::TransitionProjector>(g, loop, projector_, space_->projectorSettings(),
+                                                                            space_->solverSettings(), d.locks);
+                gl.projector->setInterrupt([this]() { return ptc_ && (*ptc_)(); });
+                goalLeaves_.push_back(std::move(gl));
+            }
+        }
+
+        bool MRRT::reachGoalInLeaf(Node *n, std::vector<Node *> &added)
+        {
+            if (n->hidden || n->goal || n->component->hasGoal || !regionGoal_)
+                return false;
+            const auto &cs = space_->configurationSpace();
+            for (auto &gl : goalLeaves_)
+            {
+                if (gl.state != n->graphState || (ptc_ && (*ptc_)()))
+                    continue;
+                ++goalLeafAttempts_;
+                const Eigen::VectorXd qn = space_->configuration(n->state);
+                graph::TransitionProjector &tp = *gl.projector;
+                tp.setLeafFrom(qn);
+                Eigen::VectorXd q = qn;
+                for (int i : gl.fixed)
+                    q[i] = gl.reference[i];
+                if (tp.projectTarget(q) != constraints::SolverStatus::Success || !cs.satisfiesBounds(q) || !isValid(q))
+                    continue;
+                space_->configuration(scratch_) = q;
+                scratch_->as<graph::GraphStateSpace::StateType>()->graphState = n->graphState;
+                if (!regionGoal_->isSatisfied(scratch_))
+                    continue;
+                projection::PathProjection path;
+                if (!tp.projectPath(qn, q, path) || cs.distance(path.points.back(), q) > 1e-6 || !pathValid(tp, path))
+                    continue;
+                path.points.back() = q;
+                Node *goalNode = addNode(q, n->graphState, n->component, false);
+                addEdge(n, goalNode, gl.loop, std::move(path.points));
+                added.push_back(goalNode);
+                if (goalNode->goal)
+                {
+                    ++goalLeafSuccesses_;
+                    return true;
+                }
+            }
+            return false;
+        }
+
         model::WalkSettings MRRT::walkSettings() const
         {
             model::WalkSettings w;
@@ -475,7 +589,26 @@ namespace ompl_manip
                         ++stats.projectionFailures;
                         return;
                     }
-                    const Leaf *l = candidates[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(candidates.size()) - 1))];
+                    const Leaf *l = nullptr;
+                    if (nearestCrossing_)
+                    {
+                        // The reached leaf nearest (in leaf parameters) to the leaf the guess lies on: a
+                        // Voronoi choice, as RRT's nearest neighbour (leaves with large cells first).
+                        const Eigen::VectorXd here = g.leafOf(S.crossing, guess, functions_);
+                        double best = std::numeric_limits<double>::infinity();
+                        for (const Leaf *c : candidates)
+                        {
+                            const double d = c->value.size() == here.size() ? (c->value - here).squaredNorm()
+                                                                            : std::numeric_limits<double>::max();
+                            if (d < best)
+                            {
+                                best = d;
+                                l = c;
+                            }
+                        }
+                    }
+                    if (!l)
+                        l = candidates[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(candidates.size()) - 1))];
                     tp.setCrossingLeafFrom(space_->configuration(l->node->state));
                     partner = l->node;
                 }
@@ -797,6 +930,7 @@ namespace ompl_manip
             // Every goal of a finite set is a root; a lazily sampled region's samples join one by one.
             const bool lazyGoal = dynamic_cast<ompl::base::GoalLazySamples *>(goal) != nullptr;
             regionGoal_ = lazyGoal ? goal : nullptr;
+            prepareGoalLeaves(regionGoal_);
             for (auto *n : nodes_)  // the roots added so far
                 if (regionGoal_ && !n->goal && regionGoal_->isSatisfied(n->state))
                 {
@@ -888,6 +1022,44 @@ namespace ompl_manip
                             }
                         }
                     }
+                // Leaf connections: each new node to the nearest node on its leaf in every other component.
+                if (leafConnections_)
+                    for (std::size_t i = 0; i < added.size() && !ptc; ++i)
+                    {
+                        Node *n = added[i];
+                        if (n->hidden || !n->leafKnown)
+                            continue;
+                        snapshot.clear();
+                        for (const auto &c : components_)
+                            if (c.get() != n->component)
+                                snapshot.push_back(c.get());
+                        for (Component *c : snapshot)
+                        {
+                            if (ptc || n->component == c)
+                                continue;
+                            auto it = c->inState.find(n->graphState);
+                            if (it == c->inState.end())
+                                continue;
+                            Node *best = nullptr;
+                            double bestDistance = std::numeric_limits<double>::infinity();
+                            for (Node *m : it->second)
+                            {
+                                if (m->leaf.size() != n->leaf.size() || (m->leaf - n->leaf).norm() > leafMatchTolerance)
+                                    continue;
+                                const double d = si_->distance(n->state, m->state);
+                                if (d < bestDistance)
+                                {
+                                    bestDistance = d;
+                                    best = m;
+                                }
+                            }
+                            if (best)
+                                connect(n, best);
+                        }
+                    }
+                // setGoalInLeaf: the new nodes in a goal region's state, projected onto it on their leaf.
+                for (std::size_t i = 0, count = added.size(); i < count && !goalLeaves_.empty() && !ptc; ++i)
+                    reachGoalInLeaf(added[i], added);
                 solved = solutionFound();
             }
             si_->freeState(query.state);
@@ -958,6 +1130,8 @@ namespace ompl_manip
                 p["mrrt_extension_time_" + stem + " REAL"] = time.str();
             }
             integer("mrrt_nodes", nodes_.size());
+            integer("mrrt_goal_leaf_attempts", goalLeafAttempts_);
+            integer("mrrt_goal_leaf_successes", goalLeafSuccesses_);
             integer("mrrt_components", components_.size());
             integer("mrrt_iterations", progressIterations_.load());
             integer("mrrt_attempts", total.attempts);

@@ -445,7 +445,7 @@ namespace ompl_manip
                 ModelSpec readModel(const YAML::Node &node, const std::string &path)
                 {
                     record(node, path);
-                    checkKeys(node, path, {"name", "urdf", "documentation", "root_joint", "pose", "bounds"});
+                    checkKeys(node, path, {"name", "urdf", "documentation", "root_joint", "pose", "bounds", "locked_joints"});
                     ModelSpec m;
                     m.name = string(required(node, path, "name"), path + ".name");
                     if (!validIdentifier(m.name, false))
@@ -493,6 +493,15 @@ namespace ompl_manip
                                 fail(b, key, "each lower bound must be below its upper bound, got",
                                      "lower " + vectorText(m.lower.head(static_cast<int>(count))) + ", upper " +
                                          vectorText(m.upper.head(static_cast<int>(count))));
+                    }
+                    if (const YAML::Node locked = node["locked_joints"])
+                    {
+                        // Joint names of the URDF (no model prefix); the loader checks them and their limits.
+                        const std::string key = path + ".locked_joints";
+                        checkNameMap(locked, key);
+                        for (auto it = locked.begin(); it != locked.end(); ++it)
+                            m.lockedJoints[it->first.Scalar()] = bounded(it->second, key + "." + it->first.Scalar(),
+                                                                         ScenarioLimits::maxLength, "a joint value (m or rad)");
                     }
                     return m;
                 }

@@ -105,11 +105,12 @@ namespace ompl_manip
                 }
                 try
                 {
-                    builder.addUrdfModel(m.name, m.urdf, root);
+                    builder.addUrdfModel(m.name, m.urdf, root, m.lockedJoints);
                 }
                 catch (const std::exception &e)
                 {
-                    throw error(key + ".urdf", "cannot load the model", m.urdf, e.what());
+                    throw error(m.lockedJoints.empty() ? key + ".urdf" : key + ".urdf / " + key + ".locked_joints",
+                                "cannot load the model", m.urdf, e.what());
                 }
             }
 

@@ -935,7 +935,8 @@ namespace path_checker
         }
 
         void addSubtree(const urdf::ModelInterface &model, const urdf::Joint &uj, int parentLink, const Pose &prefix,
-                        const std::string &modelName, const fs::path &dir, const std::string &file)
+                        const std::string &modelName, const fs::path &dir, const std::string &file,
+                        const std::map<std::string, double> &locked)
         {
             JointInfo j;
             j.name = modelName + "/" + uj.name;
@@ -980,13 +981,27 @@ namespace path_checker
             }
             if (j.type == JType::Revolute || j.type == JType::Continuous || j.type == JType::Prismatic)
                 j.axis.normalize();
+            const auto lock = locked.find(uj.name);
+            if (lock != locked.end())
+            {
+                // The scenario's locked joint: a fixed joint, its motion at the value in the origin.
+                if (j.type != JType::Revolute && j.type != JType::Continuous && j.type != JType::Prismatic)
+                    fail(file + ": locked joint '" + uj.name + "' is not revolute, continuous or prismatic");
+                if (j.type == JType::Prismatic)
+                    j.origin = j.origin * Eigen::Translation3d(j.axis * lock->second);
+                else
+                    j.origin = j.origin * Eigen::AngleAxisd(lock->second, j.axis);
+                j.type = JType::Fixed;
+                j.lower.resize(0);
+                j.upper.resize(0);
+            }
             const auto child = model.getLink(uj.child_link_name);
             if (!child)
                 fail(file + ": joint '" + uj.name + "' has unknown child '" + uj.child_link_name + "'");
             j.childLink = addLink(*child, modelName, dir);
             addJoint(j);
             for (const auto &cj : child->child_joints)
-                addSubtree(model, *cj, j.childLink, Pose::Identity(), modelName, dir, file);
+                addSubtree(model, *cj, j.childLink, Pose::Identity(), modelName, dir, file, locked);
         }
 
         void loadModel(const YAML::Node &node, const fs::path &scenarioDir, const std::string &scenarioFile)
@@ -1013,6 +1028,10 @@ namespace path_checker
                         upper[static_cast<int>(k)] = b["upper"][k].as<double>();
                 }
             }
+            std::map<std::string, double> locked;
+            if (const YAML::Node l = node["locked_joints"])
+                for (auto it = l.begin(); it != l.end(); ++it)
+                    locked[it->first.as<std::string>()] = it->second.as<double>();
             const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdfFile.string());
             if (!model || !model->getRoot())
                 fail("cannot parse URDF '" + urdfFile.string() + "'");
@@ -1023,7 +1042,7 @@ namespace path_checker
                 if (m.root != JType::Fixed)
                     fail(urdfFile.string() + ": a 'world' root takes a fixed root joint only");
                 for (const auto &cj : root->child_joints)
-                    addSubtree(*model, *cj, -1, pose, m.name, dir, urdfFile.string());
+                    addSubtree(*model, *cj, -1, pose, m.name, dir, urdfFile.string(), locked);
             }
             else
             {
@@ -1048,7 +1067,7 @@ namespace path_checker
                 m.rootJoint = static_cast<int>(joints.size());
                 addJoint(j);
                 for (const auto &cj : root->child_joints)
-                    addSubtree(*model, *cj, m.rootLink, Pose::Identity(), m.name, dir, urdfFile.string());
+                    addSubtree(*model, *cj, m.rootLink, Pose::Identity(), m.name, dir, urdfFile.string(), locked);
             }
             models.push_back(m);
         }

@@ -186,10 +186,15 @@ namespace ompl_manip
         class TransitionProjector
         {
         public:
+            /** \brief `extraTarget`: constraints (with their right-hand sides) the target projection must
+                also satisfy, at level 0 (a goal region's locks, say: the region's configuration on the
+                motion's leaf); the path projection does not see them. Its input size must be the graph's
+                space's (std::invalid_argument otherwise). */
             TransitionProjector(const ConstraintGraph &graph, int transition,
                                 projection::ProjectorType type = projection::ProjectorType::Progressive,
                                 projection::ProjectorSettings projectorSettings = projection::ProjectorSettings(),
-                                constraints::SolverSettings solverSettings = constraints::SolverSettings());
+                                constraints::SolverSettings solverSettings = constraints::SolverSettings(),
+                                const constraints::ConstraintSet &extraTarget = constraints::ConstraintSet());
 
             int transition() const
             {

@@ -65,6 +65,14 @@ namespace ompl_manip
                                       const Transform &pose = Transform());
         };
 
+        /** \brief Joints of a URDF model held at a value (by their name in the file, without the model
+            prefix): each becomes a fixed joint whose origin includes that motion, so the device has
+            no coordinate for it (HPP's locked joints; a humanoid that climbs with its arms still, say).
+            Only revolute, continuous and prismatic joints; the value within the joint's limits.
+            DeviceBuilder::addUrdfModel refuses, naming the file, the joint and the value, a name
+            that is no joint of the model, another type or a value outside the limits. */
+        using LockedJoints = std::map<std::string, double>;
+
         /** \brief A collision (or visual) shape read from URDF. */
         struct GeometrySpec
         {
@@ -236,12 +244,13 @@ namespace ompl_manip
                 on any bad input (missing file, malformed XML, mimic joint, unknown mesh, ...); the
                 device is then left as it was. */
             void addUrdfModel(const std::string &name, const std::string &urdfFile,
-                              const RootJoint &root = RootJoint());
+                              const RootJoint &root = RootJoint(), const LockedJoints &locked = LockedJoints());
             /** \brief Same, from a URDF string; meshes are resolved relative to baseDirectory. */
             void addUrdfModelFromString(const std::string &name, const std::string &urdfXml,
                                         const RootJoint &root = RootJoint(),
                                         const std::string &baseDirectory = ".",
-                                        const std::string &sourceName = "<string>");
+                                        const std::string &sourceName = "<string>",
+                                        const LockedJoints &locked = LockedJoints());
 
             /** \brief Add a frame attached to a link (gripper, handle and contact frames); returns its
                 index. Throws std::invalid_argument if the link is unknown, the name is taken or the

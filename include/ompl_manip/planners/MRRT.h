@@ -29,7 +29,8 @@
  *      mrrt_nodes, mrrt_components, mrrt_iterations, and the totals over all
  *      transitions mrrt_attempts, mrrt_projection_failures,
  *      mrrt_path_projection_failures, mrrt_collisions, mrrt_extension_successes,
- *      mrrt_connections (all INTEGER); and, for every transition t of the graph,
+ *      mrrt_connections, mrrt_goal_leaf_attempts, mrrt_goal_leaf_successes (setGoalInLeaf)
+ *      (all INTEGER); and, for every transition t of the graph,
  *      mrrt_<counter>_<stem(t)> INTEGER for counter in attempts, successes,
  *      projection_failures, path_projection_failures, collisions, connections
  *      (the TransitionStatistics fields) and mrrt_extension_time_<stem(t)> REAL
@@ -178,6 +179,32 @@ namespace ompl_manip
             {
                 return crossedFoliation_;
             }
+            /** \brief Crossed-foliation transitions choose, among the leaves of the crossing foliation other
+                components have reached, the one nearest (in leaf parameters) to the leaf the extension's
+                random target lies on, instead of one at random (default: off). */
+            void setNearestCrossing(bool on)
+            {
+                nearestCrossing_ = on;
+            }
+            bool getNearestCrossing() const
+            {
+                return nearestCrossing_;
+            }
+            /** \brief Leaf connections (on by default): a new node also tries to connect, in each other
+                component, to the node nearest to it among those in its graph state and on its leaf (the
+                leaf of the state's loop transition: where the feet stand, where the objects lie). A
+                crossed-foliation transition brings a component onto a leaf another one has reached, but
+                the nodes the other component has there are seldom the nearest ones overall, which is all
+                connection_attempts tries. Linear in the other components' nodes of that state (leaf
+                values compared; a match is verified as any connection is). */
+            void setLeafConnections(bool on)
+            {
+                leafConnections_ = on;
+            }
+            bool getLeafConnections() const
+            {
+                return leafConnections_;
+            }
             /** \brief Nearest nodes of each other component a new node tries to connect to (Alg. 3.3 tries
                 the new nodes pairwise; this adds RRT-Connect's connection to the roadmap). */
             void setConnectionAttempts(unsigned int n)
@@ -202,6 +229,24 @@ namespace ompl_manip
             unsigned int getGoalRootInterval() const
             {
                 return goalRootInterval_;
+            }
+            /** \brief Goal regions reached within a leaf (on by default). A goal region (graph::GraphGoalRegion)
+                fixes some coordinates and leaves the others free, and the free ones may include leaf
+                parameters: where a standing robot's feet are, when the goal names only the placard in its
+                hand. Its samples then lie on leaves no other component reaches (a measure-zero event), so
+                that rooting them is not enough. With this on, every new node in a region's state, in a
+                component that has no goal yet, is projected onto the region within its own leaf (its
+                state's loop transition: the node's leaf, the region's locks; the locked coordinates copied
+                from the region's reference first) and, if that configuration is valid, the certified
+                motion to it on the leaf (checked like a connection, all or nothing) makes it a goal node
+                of the component. One projection per such node, and a path when it succeeds. */
+            void setGoalInLeaf(bool on)
+            {
+                goalInLeaf_ = on;
+            }
+            bool getGoalInLeaf() const
+            {
+                return goalInLeaf_;
             }
             /** \brief Probability that an iteration extends, in each component, the node nearest to the
                 random configuration among the nodes of one graph state drawn uniformly from the states
@@ -282,6 +327,8 @@ namespace ompl_manip
                 bool hidden{false};  // in a way-point state: not extended
                 bool start{false}, goal{false};
                 std::vector<Edge *> edges;
+                bool leafKnown{false};  // leaf: the leaf of its state's loop transition (setLeafConnections)
+                Eigen::VectorXd leaf;
             };
             struct Edge
             {
@@ -300,6 +347,7 @@ namespace ompl_manip
                 std::shared_ptr<ompl::NearestNeighbors<Node *>> nn;
                 std::map<int, std::shared_ptr<ompl::NearestNeighbors<Node *>>> byState;  // the nodes of nn by graph state
                 std::map<int, std::vector<Leaf>> leaves;  // crossing transition -> reached leaves (Def. 3.7)
+                std::map<int, std::vector<Node *>> inState;  // the nodes of nn by graph state (setLeafConnections)
                 bool hasStart{false}, hasGoal{false};
             };
 
@@ -332,6 +380,12 @@ namespace ompl_manip
             bool pathValid(graph::TransitionProjector &tp, const projection::PathProjection &path);
             bool isValid(const Eigen::Ref<const Eigen::VectorXd> &q);
             graph::TransitionProjector &projector(int transition);
+            /** \brief setGoalInLeaf: the goal regions' projectors for this solve() (none if the goal is not a
+                graph::GraphGoalRegion or the option is off). */
+            void prepareGoalLeaves(const ompl::base::Goal *goal);
+            /** \brief setGoalInLeaf: project n onto each goal region of its state within its leaf; true if a
+                goal node was added (to n's component, after n, and to `added`). */
+            bool reachGoalInLeaf(Node *n, std::vector<Node *> &added);
             bool solutionFound();
             void buildSolution();
             void freeMemory();
@@ -341,8 +395,22 @@ namespace ompl_manip
             double range_{0.0};
             bool localTargets_{false};
             bool crossedFoliation_{true};
+            bool nearestCrossing_{false};
+            bool leafConnections_{true};
+            std::vector<int> loopOf_;  // graph state -> its loop transition (-1: none)
             unsigned int connectionAttempts_{1};
             unsigned int goalRootInterval_{200};
+            bool goalInLeaf_{true};
+            struct GoalLeaf
+            {
+                int state;  // the region's graph state
+                int loop;   // its loop transition: the leaf, the motion
+                Eigen::VectorXd reference;
+                std::vector<int> fixed;
+                std::unique_ptr<graph::TransitionProjector> projector;  // target: the loop's and the region's locks
+            };
+            std::vector<GoalLeaf> goalLeaves_;
+            std::uint64_t goalLeafAttempts_{0}, goalLeafSuccesses_{0};
             double stateBias_{1.0};
             projection::ProjectorType projector_{projection::ProjectorType::Progressive};
             std::string weightSpec_;

@@ -10,6 +10,8 @@
  *       bounds: {lower: [-1, -1, 0], upper: [1, 1, 2]}        # planar (x y) / floating (x y z):
  *                                                             # translation bounds in the root
  *                                                             # joint frame (default ±2)
+ *       locked_joints: {left_elbow: -0.3}   # optional: joints held at a value (URDF names; fixed
+ *                                           # in the device: no coordinate, not planned)
  *   disable_collisions:                    # optional, pairs of device link names
  *     - [ur5/left_finger_link, ball/base_link]
  *   rules:                                 # optional (affordance::Rule): first match decides
@@ -162,6 +164,8 @@ namespace ompl_manip
             model::Transform pose;
             /** \brief Translation bounds of a planar (x, y; z unused) or floating root, in its joint frame. */
             Eigen::Vector3d lower{-2.0, -2.0, -2.0}, upper{2.0, 2.0, 2.0};
+            /** \brief Joints held at a value (URDF names, no model prefix): fixed in the device (model::LockedJoints). */
+            model::LockedJoints lockedJoints;
         };
 
         /** \brief The pose of an object's root: given, or the one that makes a grasp exact. */

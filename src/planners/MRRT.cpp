@@ -10,10 +10,10 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
-#include <limits>
 #include <cmath>
 #include <deque>
 #include <iomanip>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -161,6 +161,7 @@ namespace ompl_manip
                     tracked_.push_back(c);
             }
             statistics_.assign(g.transitionCount(), TransitionStatistics());
+            // Each state's loop transition (its leaf: leaf connections, goal regions within a leaf).
             loopOf_.assign(g.stateCount(), -1);
             for (std::size_t i = 0; i < g.stateCount(); ++i)
                 for (int t : g.state(static_cast<int>(i)).outgoing)
@@ -413,19 +414,7 @@ namespace ompl_manip
             for (const auto &d : region->regions())
             {
                 const int s = g.findState(d.state);
-                if (s < 0)
-                    continue;
-                int loop = -1;
-                for (int t : g.state(s).outgoing)
-                {
-                    const auto &T = g.transition(t);
-                    if (T.origin == s && T.destination == s && T.state == s && !T.isWaypoint() && !T.isCrossedFoliation() &&
-                        !T.internal)
-                    {
-                        loop = t;
-                        break;
-                    }
-                }
+                const int loop = s >= 0 && static_cast<std::size_t>(s) < loopOf_.size() ? loopOf_[static_cast<std::size_t>(s)] : -1;
                 if (loop < 0)
                     continue;
                 GoalLeaf gl;
@@ -476,6 +465,46 @@ namespace ompl_manip
                 }
             }
             return false;
+        }
+
+        std::size_t MRRT::rootGoalsOnStartLeaves()
+        {
+            if (goalLeaves_.empty() || !regionGoal_)
+                return 0;
+            const auto &cs = space_->configurationSpace();
+            std::vector<Node *> starts;
+            for (auto *n : nodes_)
+                if (n->start)
+                    starts.push_back(n);
+            std::size_t rooted = 0;
+            for (Node *s : starts)
+                for (auto &gl : goalLeaves_)
+                {
+                    if (ptc_ && (*ptc_)())
+                        return rooted;
+                    // The leaf of the region's state through the start (its parametrization at the start:
+                    // where the feet stand), the region's locks, the locked coordinates first.
+                    const Eigen::VectorXd qs = space_->configuration(s->state);
+                    graph::TransitionProjector &tp = *gl.projector;
+                    tp.setLeafFrom(qs);
+                    Eigen::VectorXd q = qs;
+                    for (int i : gl.fixed)
+                        q[i] = gl.reference[i];
+                    ++goalLeafAttempts_;
+                    if (tp.projectTarget(q) != constraints::SolverStatus::Success || !cs.satisfiesBounds(q) || !isValid(q))
+                        continue;
+                    space_->configuration(scratch_) = q;
+                    scratch_->as<graph::GraphStateSpace::StateType>()->graphState = gl.state;
+                    if (!regionGoal_->isSatisfied(scratch_))  // its state by priority, the locks
+                        continue;
+                    Component *c = newComponent();
+                    c->hasGoal = true;
+                    Node *n = addNode(q, gl.state, c, false);
+                    n->goal = true;
+                    ++rooted;
+                    connect(s, n);  // on one leaf, in one state: perhaps directly
+                }
+            return rooted;
         }
 
         model::WalkSettings MRRT::walkSettings() const
@@ -937,6 +966,7 @@ namespace ompl_manip
                     n->goal = true;
                     n->component->hasGoal = true;
                 }
+            goalRoots += rootGoalsOnStartLeaves();
             std::uint64_t sinceGoalRoot = 0;
             while (!lazyGoal && pis_.haveMoreGoalStates() && pis_.getSampledGoalsCount() < goal->maxSampleCount() && !ptc)
                 if (!pullGoal(ompl::base::plannerAlwaysTerminatingCondition()))

@@ -239,7 +239,11 @@ namespace ompl_manip
                 state's loop transition: the node's leaf, the region's locks; the locked coordinates copied
                 from the region's reference first) and, if that configuration is valid, the certified
                 motion to it on the leaf (checked like a connection, all or nothing) makes it a goal node
-                of the component. One projection per such node, and a path when it succeeds. */
+                of the component. One projection per such node, and a path when it succeeds. Also, when
+                solve() starts, each start is projected the same way onto each region within the leaf of
+                the region's state through the start (that state's parametrization at the start: the
+                start's feet), and a valid result roots a goal component there: a goal tree on a leaf the
+                start's component can reach, where leaf connections join them. */
             void setGoalInLeaf(bool on)
             {
                 goalInLeaf_ = on;
@@ -386,6 +390,8 @@ namespace ompl_manip
             /** \brief setGoalInLeaf: project n onto each goal region of its state within its leaf; true if a
                 goal node was added (to n's component, after n, and to `added`). */
             bool reachGoalInLeaf(Node *n, std::vector<Node *> &added);
+            /** \brief setGoalInLeaf: goal roots on the starts' leaves (see there); returns how many. */
+            std::size_t rootGoalsOnStartLeaves();
             bool solutionFound();
             void buildSolution();
             void freeMemory();

@@ -3,6 +3,8 @@
  * (c). The solutions themselves are checked: every segment admissible for its transition
  * (constraints within ε at densified points, its leaf constant), collision-free, continuous,
  * consecutive segments meeting in both transitions' states, start and goal at the ends. */
+#include "PollBudget.h"
+
 #include "ManipulationProblems.h"
 
 #include <ompl_manip/collision/CollisionChecker.h>
@@ -37,7 +39,9 @@ namespace
         ob::PlannerStatus status;
     };
 
-    Solved plan(demos::ManipulationProblem problem, double seconds, bool crossedFoliation = true)
+    /** MRRT under a budget of termination-condition polls (PollBudget.h: the same work on any machine,
+        under any load, under the sanitizers), about 10x what the seeded run polls in Release. */
+    Solved plan(demos::ManipulationProblem problem, std::size_t polls, bool crossedFoliation = true)
     {
         Solved s;
         s.problem = std::move(problem);
@@ -47,7 +51,7 @@ namespace
         s.ss->setPlanner(s.planner);
         s.ss->setup();
         s.space = std::dynamic_pointer_cast<graph::GraphStateSpace>(s.ss->getStateSpace());
-        s.status = s.ss->solve(seconds);
+        s.status = s.ss->solve(ompl_manip_tests::pollBudget(polls));
         return s;
     }
 
@@ -192,7 +196,7 @@ TEST(ManipulationProblems, GraspAndPlacementConstraintsOnHandBuiltConfigurations
 TEST(ManipulationProblems, MrrtSolvesThePlanarCrossedFoliationProblem)
 {
     seed(5);
-    const Solved s = plan(demos::makePlanarDiscProblem(), 20.0);
+    const Solved s = plan(demos::makePlanarDiscProblem(), 2000000);  // seed 5 polls 122,366 times
     checkSolution(s);
     // The disc moved from the right of the table line to the left, so the path grasps it: some
     // segment lies in the grasp state.
@@ -205,7 +209,7 @@ TEST(ManipulationProblems, MrrtSolvesThePlanarCrossedFoliationProblem)
 TEST(ManipulationProblems, MrrtSolvesTheUr5BottleProblem)
 {
     seed(3);
-    const Solved s = plan(demos::makeUr5BottleProblem(), 60.0);
+    const Solved s = plan(demos::makeUr5BottleProblem(), 6000000);  // seed 3 polls 629,224 times
     checkSolution(s);
     // The bottle stands at the goal place at the end.
     const int iq = rootCoordinate(s.problem, "bottle");
@@ -217,7 +221,7 @@ TEST(ManipulationProblems, MrrtSolvesTheUr5BottleProblem)
 TEST(ManipulationProblems, MrrtOnTheTrivialGraphIsAnRrtConnect)
 {
     seed(9);
-    const Solved s = plan(demos::makeUr5TrivialProblem(), 10.0);
+    const Solved s = plan(demos::makeUr5TrivialProblem(), 500000);  // seed 9 polls 21,679 times
     checkSolution(s);
     for (const auto &seg : s.planner->manipulationPath()->segments())
     {
@@ -237,7 +241,7 @@ TEST(ManipulationProblems, UnreachableGoalLeafEndsInTimeout)
     // The disc's goal place is beyond the arm's reach (1.2 m + 6 cm): its leaf of "transit" is
     // never reached by a grasp, so no path exists.
     p.goals.front()[rootCoordinate(p, "disc")] = -1.29;
-    const Solved s = plan(std::move(p), 1.0);
+    const Solved s = plan(std::move(p), 100000);
     EXPECT_EQ(s.status, ob::PlannerStatus::TIMEOUT);
     EXPECT_FALSE(s.ss->getProblemDefinition()->hasSolution());
     EXPECT_FALSE(s.planner->manipulationPath());
@@ -249,7 +253,7 @@ TEST(ManipulationProblems, StartInNoStateIsInvalid)
     auto p = demos::makePlanarDiscProblem();
     // The disc floats above the table line, not in the hand: neither placed nor grasped.
     p.start[rootCoordinate(p, "disc") + 1] = 0.3;
-    const Solved s = plan(std::move(p), 1.0);
+    const Solved s = plan(std::move(p), 100000);
     EXPECT_EQ(s.status, ob::PlannerStatus::INVALID_START);
 }
 
@@ -283,7 +287,7 @@ TEST(ManipulationProblems, GraphMotionValidatorRefusesMotionsNoTransitionAdmits)
 TEST(ManipulationProblems, PathExportsLabelEveryState)
 {
     seed(5);
-    const Solved s = plan(demos::makePlanarDiscProblem(), 20.0);
+    const Solved s = plan(demos::makePlanarDiscProblem(), 2000000);  // seed 5 polls 122,366 times
     ASSERT_EQ(s.status, ob::PlannerStatus::EXACT_SOLUTION);
     const auto &path = *s.planner->manipulationPath();
     const auto dense = path.densify(0.05);

@@ -58,7 +58,6 @@ namespace ompl_manip
                                                 &MRRT::getConnectionAttempts, "0:1:20");
             Planner::declareParam<unsigned int>("goal_root_interval", this, &MRRT::setGoalRootInterval,
                                                 &MRRT::getGoalRootInterval, "0:10:100000");
-            Planner::declareParam<bool>("nearest_crossing", this, &MRRT::setNearestCrossing, &MRRT::getNearestCrossing, "0,1");
             Planner::declareParam<bool>("leaf_connections", this, &MRRT::setLeafConnections, &MRRT::getLeafConnections,
                                         "0,1");
             Planner::declareParam<bool>("goal_in_leaf", this, &MRRT::setGoalInLeaf, &MRRT::getGoalInLeaf, "0,1");
@@ -618,26 +617,7 @@ namespace ompl_manip
                         ++stats.projectionFailures;
                         return;
                     }
-                    const Leaf *l = nullptr;
-                    if (nearestCrossing_)
-                    {
-                        // The reached leaf nearest (in leaf parameters) to the leaf the guess lies on: a
-                        // Voronoi choice, as RRT's nearest neighbour (leaves with large cells first).
-                        const Eigen::VectorXd here = g.leafOf(S.crossing, guess, functions_);
-                        double best = std::numeric_limits<double>::infinity();
-                        for (const Leaf *c : candidates)
-                        {
-                            const double d = c->value.size() == here.size() ? (c->value - here).squaredNorm()
-                                                                            : std::numeric_limits<double>::max();
-                            if (d < best)
-                            {
-                                best = d;
-                                l = c;
-                            }
-                        }
-                    }
-                    if (!l)
-                        l = candidates[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(candidates.size()) - 1))];
+                    const Leaf *l = candidates[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(candidates.size()) - 1))];
                     tp.setCrossingLeafFrom(space_->configuration(l->node->state));
                     partner = l->node;
                 }

@@ -179,17 +179,6 @@ namespace ompl_manip
             {
                 return crossedFoliation_;
             }
-            /** \brief Crossed-foliation transitions choose, among the leaves of the crossing foliation other
-                components have reached, the one nearest (in leaf parameters) to the leaf the extension's
-                random target lies on, instead of one at random (default: off). */
-            void setNearestCrossing(bool on)
-            {
-                nearestCrossing_ = on;
-            }
-            bool getNearestCrossing() const
-            {
-                return nearestCrossing_;
-            }
             /** \brief Leaf connections (on by default): a new node also tries to connect, in each other
                 component, to the node nearest to it among those in its graph state and on its leaf (the
                 leaf of the state's loop transition: where the feet stand, where the objects lie). A
@@ -401,7 +390,6 @@ namespace ompl_manip
             double range_{0.0};
             bool localTargets_{false};
             bool crossedFoliation_{true};
-            bool nearestCrossing_{false};
             bool leafConnections_{true};
             std::vector<int> loopOf_;  // graph state -> its loop transition (-1: none)
             unsigned int connectionAttempts_{1};

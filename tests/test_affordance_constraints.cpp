@@ -13,6 +13,7 @@
 #include <ompl_manip/affordance/ManipulationConstraints.h>
 #include <ompl_manip/constraints/Constraint.h>
 #include <ompl_manip/constraints/Functions.h>
+#include <ompl_manip/graph/ConstraintGraph.h>
 #include <ompl_manip/model/Device.h>
 
 #include <ompl/util/RandomNumbers.h>
@@ -575,6 +576,75 @@ TEST(PlacementFunction, ClosestPairOfSeveral)
     EXPECT_TRUE(near(valueAt(*place, ws, q), vec({0, 0, 0, 0, 0})));
     const V2 ct = tableYZ(0.1, 0.05);
     EXPECT_TRUE(near(valueAt(*param, ws, q), vec({ct.x(), ct.y(), pi / 2})));
+}
+
+// A placement parametrization gives coordinates in the frame of the closest support: the box at
+// the same offset from the table's centre and from the shelf's has the same value on both (the
+// shelf's axes are the table's). The leaf piece (the closest pair) tells them apart; the function
+// restricted to a piece measures against that pair wherever the box is.
+TEST(PlacementFunction, LeafPieceTellsTheSupportWhereValuesAlias)
+{
+    TableScene s;
+    const auto param = s.function(PlacementFunction::Output::Parametrization, {s.boxBottom}, {s.table, s.shelf});
+    FunctionWorkspace ws;
+    const Vec onTable = s.onTable(0.1, 0.05), onShelf = s.boxAt(s.shelfCentre + V3(0.1, 0.05, 0.0));
+    const V2 c = tableYZ(0.1, 0.05);
+    EXPECT_TRUE(near(valueAt(*param, ws, onTable), vec({c.x(), c.y(), 0})));
+    EXPECT_TRUE(near(valueAt(*param, ws, onShelf), vec({c.x(), c.y(), 0})));
+    // Pairs are numbered object × support, support fastest: (bottom, table) 0, (bottom, shelf) 1.
+    EXPECT_EQ(param->leafPiece(onTable, ws), 0);
+    EXPECT_EQ(param->leafPiece(onShelf, ws), 1);
+    constraints::ConstraintSet set;
+    set.add(std::make_shared<Constraint>(param));
+    EXPECT_EQ(set.leafPieces(onTable, ws), std::vector<int>{0});
+    EXPECT_EQ(set.leafPieces(onShelf, ws), std::vector<int>{1});
+
+    const auto onShelfOnly = param->restrictedToLeafPiece(1);
+    ASSERT_TRUE(onShelfOnly);
+    EXPECT_TRUE(near(valueAt(*onShelfOnly, ws, onShelf), valueAt(*param, ws, onShelf)));
+    // On the table, the restriction still measures against the shelf: the box's centroid clamped to
+    // the shelf's square, far from the table's value.
+    EXPECT_GT((valueAt(*onShelfOnly, ws, onTable) - valueAt(*param, ws, onTable)).norm(), 0.1);
+    EXPECT_TRUE(near(valueAt(*param->restrictedToLeafPiece(0), ws, onTable), valueAt(*param, ws, onTable)));
+    EXPECT_FALSE(param->restrictedToLeafPiece(-1));
+    EXPECT_FALSE(param->restrictedToLeafPiece(2));
+}
+
+// The same on a graph: a state "placed" (on the table or the shelf) and its loop, parametrized by
+// where the box lies. Equal leaf values on two supports are not one leaf, and a target projected
+// onto the leaf of a configuration on the shelf lands on the shelf even from the table, where the
+// unrestricted parametrization already has the leaf's value.
+TEST(PlacementFunction, LeavesOnTwoSupportsAreDistinctInTheGraph)
+{
+    const auto param = [](const PlacementConstraints &c) { return c.parametrization->function(); };
+    TableScene s;
+    const PlacementConstraints pc = makePlacementConstraints(s.device, "box", {s.boxBottom}, {s.table, s.shelf}, 0.0);
+    auto graph = std::make_shared<graph::ConstraintGraph>(
+        std::shared_ptr<const model::ConfigurationSpace>(s.device, &s.device->configurationSpace()));
+    constraints::ConstraintSet validation, parametrization;
+    validation.add(pc.placement);
+    parametrization.add(pc.parametrization);
+    const int placed = graph->addState("placed", validation);
+    const int loop = graph->addTransition("slide", placed, placed, placed, parametrization);
+    FunctionWorkspace ws;
+    const Vec onTable = s.onTable(0.1, 0.05), onShelf = s.boxAt(s.shelfCentre + V3(0.1, 0.05, 0.0));
+    ASSERT_TRUE(graph->contains(placed, onTable, ws));
+    ASSERT_TRUE(graph->contains(placed, onShelf, ws));
+    EXPECT_TRUE(near(graph->leafOf(loop, onTable, ws), graph->leafOf(loop, onShelf, ws)));
+    EXPECT_FALSE(graph->sameLeaf(loop, onTable, onShelf, ws));
+    EXPECT_TRUE(graph->sameLeaf(loop, onShelf, onShelf, ws));
+    EXPECT_FALSE(graph->admits(loop, {onShelf, onTable}, ws));
+
+    // From the box in the air at (1.1, 0, 1.0), nearer the table (0.4 m beyond its edge, the shelf
+    // 0.6 m: ClosestPairOfSeveral), where the unrestricted parametrization would put it.
+    graph::TransitionProjector tp(*graph, loop);
+    tp.setLeafFrom(onShelf);
+    Vec q = s.boxAt(V3(1.1, 0.0, 1.0));
+    ASSERT_EQ(param(pc)->leafPiece(q, ws), 0);
+    ASSERT_EQ(tp.projectTarget(q), constraints::SolverStatus::Success);
+    EXPECT_TRUE(graph->sameLeaf(loop, onShelf, q, ws));
+    // The box at the shelf's pose (its root coordinates), not left on the table.
+    EXPECT_LT(s.space().distance(q, onShelf), 1e-6);
 }
 
 TEST(PlacementFunction, BadInput)

@@ -40,37 +40,14 @@ namespace
         "           ur5/wrist_1_joint: -1.57, ur5/wrist_2_joint: -1.57, ur5/wrist_3_joint: 0}\n";
     const std::string kGoalBall = "    ball: {xyz: [0.3, 0.3, 0.792], rpy: [0, 0, 0]}\n";
 
-    std::string readText(const std::string &file)
-    {
-        std::ifstream in(file);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    }
-
-    /** The pick-and-place scenario with its goal's block replaced (text after "goal:\n" up to
-        "planners:"), model paths made absolute so that the file can live anywhere. */
     std::string pickAndPlaceWithGoal(const std::string &goalBody)
     {
-        std::string text = readText(ompl_manip_tests::scenarioFile("ur5_ball_pick_and_place.yaml"));
-        const std::size_t g = text.find("\ngoal:\n"), p = text.find("\nplanners:");
-        EXPECT_NE(g, std::string::npos);
-        EXPECT_NE(p, std::string::npos);
-        text = text.substr(0, g) + "\ngoal:\n" + goalBody + text.substr(p);
-        const std::string rel = "../../demos/models/", abs = std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/";
-        for (std::size_t k = text.find(rel); k != std::string::npos; k = text.find(rel, k + abs.size()))
-            text.replace(k, rel.size(), abs);
-        return text;
+        return ompl_manip_tests::scenarioWithGoal("ur5_ball_pick_and_place.yaml", goalBody);
     }
 
-    /** A scenario file in the system's temporary directory (the checker reads files; the name
-        carries the process id so that parallel runs do not share it). */
     std::string writeScenario(const std::string &name, const std::string &text)
     {
-        const std::string file = (std::filesystem::temp_directory_path() /
-                                  (name + "_" + std::to_string(::getpid()) + ".yaml")).string();
-        std::ofstream(file) << text;
-        return file;
+        return ompl_manip_tests::writeTemporaryScenario(name, text);
     }
 
     tools::ScenarioWorld worldOf(const std::string &text)

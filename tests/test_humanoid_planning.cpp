@@ -32,30 +32,12 @@ namespace pc = path_checker;
 
 namespace
 {
-    std::string readText(const std::string &file)
-    {
-        std::ifstream in(file);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    }
-
-    /** humanoid_placard.yaml with its goal block replaced and the model paths made absolute, written to
-        the temporary directory (the checker reads files; the process id keeps parallel runs apart). */
+    /** humanoid_placard.yaml with its goal block replaced, written to the temporary directory (the
+        checker reads files). */
     std::string placardWithGoal(const std::string &goalBody)
     {
-        std::string text = readText(ompl_manip_tests::scenarioFile("humanoid_placard.yaml"));
-        const std::size_t g = text.find("\ngoal:\n"), p = text.find("\nplanners:");
-        EXPECT_NE(g, std::string::npos);
-        EXPECT_NE(p, std::string::npos);
-        text = text.substr(0, g) + "\ngoal:\n" + goalBody + text.substr(p);
-        const std::string rel = "../../demos/models/", abs = std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/";
-        for (std::size_t k = text.find(rel); k != std::string::npos; k = text.find(rel, k + abs.size()))
-            text.replace(k, rel.size(), abs);
-        const std::string file =
-            (std::filesystem::temp_directory_path() / ("humanoid_goal_in_leaf_" + std::to_string(::getpid()) + ".yaml")).string();
-        std::ofstream(file) << text;
-        return file;
+        return ompl_manip_tests::writeTemporaryScenario(
+            "humanoid_goal_in_leaf", ompl_manip_tests::scenarioWithGoal("humanoid_placard.yaml", goalBody));
     }
 
     /** The placard's pose at the scenario's start, by the checker's own kinematics. */

@@ -1,5 +1,6 @@
 /* The thesis's experiments as scenario files (issue 14; thesis Sec. 5.2.1, 5.2.2, 5.3.2):
- * rearrangement cases 1-4, the drawer, the placard. Each loads, its world and goal region
+ * rearrangement cases 1-4, the drawer, the placard; issue 15's humanoid turning a placard and
+ * climbing stairs (thesis Sec. 5.3.1). Each loads, its world and goal region
  * validate, the graph of every guidance validates with the sizes the scenario files quote, and
  * (label "slow") a fixed-seed MRRT run on the way-point graph solves it within a generous budget
  * of termination-condition polls, its path passing the independent path checker (every object
@@ -40,7 +41,7 @@ namespace
         return {{"rearrange_1_shift", 9, 29, 1},         {"rearrange_2_swap", 9, 29, 1},
                 {"rearrange_3_swap_two_arms", 31, 109, 1}, {"rearrange_4_permute_three", 67, 244, 1},
                 {"drawer", 12, 42, 1},                    {"placard", 23, 80, 1},
-                {"humanoid_placard", 97, 394, 1}};
+                {"humanoid_placard", 97, 394, 1}, {"humanoid_stairs", 7, 25, 1}};
     }
 
     std::string caseName(const testing::TestParamInfo<Case> &info)

@@ -510,6 +510,39 @@ namespace ompl_manip
             return pairIndex * 4096 + region;
         }
 
+        int PlacementFunction::leafPiece(const Eigen::Ref<const Eigen::VectorXd> &q, constraints::FunctionWorkspace &ws) const
+        {
+            const PairState pair = closestPair(objects_, supports_, ws.kinematics(*device_, q));
+            return pair.object * static_cast<int>(supports_.size()) + pair.support;
+        }
+
+        bool PlacementFunction::sharesLeafPiecesWith(const constraints::DifferentiableFunction &other) const
+        {
+            const auto *p = dynamic_cast<const PlacementFunction *>(&other);
+            if (!p || p->device_ != device_ || p->objects_.size() != objects_.size() || p->supports_.size() != supports_.size())
+                return false;
+            auto same = [](const ContactPolygon &a, const ContactPolygon &b) { return a.name == b.name && a.frame == b.frame; };
+            for (std::size_t i = 0; i < objects_.size(); ++i)
+                if (!same(objects_[i], p->objects_[i]))
+                    return false;
+            for (std::size_t i = 0; i < supports_.size(); ++i)
+                if (!same(supports_[i], p->supports_[i]))
+                    return false;
+            return true;
+        }
+
+        std::shared_ptr<const constraints::DifferentiableFunction> PlacementFunction::restrictedToLeafPiece(int piece) const
+        {
+            const int ns = static_cast<int>(supports_.size());
+            if (piece < 0 || ns == 0 || piece >= static_cast<int>(objects_.size()) * ns)
+                return nullptr;
+            const ContactPolygon &object = objects_[static_cast<std::size_t>(piece / ns)];
+            const ContactPolygon &support = supports_[static_cast<std::size_t>(piece % ns)];
+            return std::make_shared<PlacementFunction>(name() + " | on " + support.name, device_,
+                                                       std::vector<ContactPolygon>{object},
+                                                       std::vector<ContactPolygon>{support}, output_);
+        }
+
         PlacementConstraints makePlacementConstraints(const model::DeviceConstPtr &device, const std::string &name,
                                                       const std::vector<ContactPolygon> &objectPolygons,
                                                       const std::vector<ContactPolygon> &supportPolygons,

@@ -372,6 +372,19 @@ namespace ompl_manip
             return false;
         }
 
+        std::vector<int> ConstraintSet::leafPieces(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                   FunctionWorkspace &workspace) const
+        {
+            std::vector<int> pieces;
+            for (const auto &entry : entries_)
+            {
+                const auto &f = *entry.constraint->function();
+                if (f.isPiecewise())
+                    pieces.push_back(f.leafPiece(q, workspace));
+            }
+            return pieces;
+        }
+
         bool ConstraintSet::samePieces(const Eigen::Ref<const Eigen::VectorXd> &a, const Eigen::Ref<const Eigen::VectorXd> &b,
                                        FunctionWorkspace &workspace) const
         {

@@ -23,6 +23,8 @@ namespace ompl_manip
                     return "singular";
                 case SolverStatus::OutOfBounds:
                     return "out of bounds";
+                case SolverStatus::OtherLeaf:
+                    return "on another leaf";
                 case SolverStatus::InvalidInput:
                     return "invalid input";
             }

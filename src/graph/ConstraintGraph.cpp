@@ -291,6 +291,12 @@ namespace ompl_manip
             return p.leaf();
         }
 
+        std::vector<int> ConstraintGraph::leafPiecesOf(int transition, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                       constraints::FunctionWorkspace &ws) const
+        {
+            return transitions_.at(static_cast<std::size_t>(transition)).parametrization.leafPieces(q, ws);
+        }
+
         bool ConstraintGraph::onLeaf(int transition, const Eigen::Ref<const Eigen::VectorXd> &leaf,
                                      const Eigen::Ref<const Eigen::VectorXd> &q, constraints::FunctionWorkspace &ws,
                                      double tolerance) const
@@ -309,6 +315,8 @@ namespace ompl_manip
         {
             if (transitions_.at(static_cast<std::size_t>(transition)).parametrization.empty())
                 return true;
+            if (leafPiecesOf(transition, q1, ws) != leafPiecesOf(transition, q2, ws))
+                return false;
             const Eigen::VectorXd leaf = leafOf(transition, q1, ws);
             return onLeaf(transition, leaf, q2, ws, tolerance);
         }
@@ -320,8 +328,10 @@ namespace ompl_manip
             if (path.empty() || !contains(t.origin, path.front(), ws, tolerance))
                 return false;
             const Eigen::VectorXd leaf = leafOf(transition, path.front(), ws);
+            const std::vector<int> pieces = leafPiecesOf(transition, path.front(), ws);
             for (const auto &q : path)
-                if (!contains(t.state, q, ws, tolerance) || !onLeaf(transition, leaf, q, ws, tolerance))
+                if (!contains(t.state, q, ws, tolerance) || !onLeaf(transition, leaf, q, ws, tolerance) ||
+                    leafPiecesOf(transition, q, ws) != pieces)
                     return false;
             return true;
         }
@@ -455,6 +465,8 @@ namespace ompl_manip
         void TransitionProjector::setLeafFrom(const Eigen::Ref<const Eigen::VectorXd> &q)
         {
             const auto &param = graph_->transition(transition_).parametrization;
+            leafPieces_ = param.leafPieces(q, ws_);
+            crossingSet_ = false;
             for (std::size_t i = 0; i < param.size(); ++i)
             {
                 const auto &f = *param.constraint(i)->function();
@@ -471,6 +483,8 @@ namespace ompl_manip
             if (crossing < 0)
                 return;
             const auto &param = graph_->transition(crossing).parametrization;
+            crossingPieces_ = param.leafPieces(q, ws_);
+            crossingSet_ = true;
             for (std::size_t i = 0; i < param.size(); ++i)
             {
                 const auto &f = *param.constraint(i)->function();
@@ -478,6 +492,72 @@ namespace ompl_manip
                 f.compute(q, ws_, rhs_, nullptr);
                 target_.constraints().setRightHandSide(targetCrossing_[i], rhs_);
             }
+        }
+
+        constraints::NewtonRaphsonSolver *TransitionProjector::pinnedSolver()
+        {
+            std::vector<int> key = leafPieces_;
+            if (crossingSet_)
+            {
+                key.push_back(-1);
+                key.insert(key.end(), crossingPieces_.begin(), crossingPieces_.end());
+            }
+            auto found = pinned_.find(key);
+            if (found != pinned_.end())
+                return found->second.get();
+            // The target set with each piecewise parametrization function (the leaf's; the crossing
+            // leaf's) replaced by its restriction to the piece its leaf was set on.
+            const constraints::ConstraintSet &set = target_.constraints();
+            std::map<std::size_t, constraints::ConstraintConstPtr> replaced;  // target entry -> restricted
+            std::vector<std::pair<const constraints::DifferentiableFunction *, int>> pinnedPieces;
+            auto restrict = [&](const constraints::ConstraintSet &param, const std::vector<std::size_t> &entries,
+                                const std::vector<int> &pieces) {
+                std::size_t k = 0;  // into pieces: the piecewise functions of `param`, in its order
+                for (std::size_t i = 0; i < param.size() && i < entries.size() && k < pieces.size(); ++i)
+                {
+                    const constraints::ConstraintConstPtr &c = set.constraint(entries[i]);
+                    if (!c->function()->isPiecewise())
+                        continue;
+                    if (auto f = c->function()->restrictedToLeafPiece(pieces[k]))
+                    {
+                        replaced[entries[i]] = std::make_shared<constraints::Constraint>(f, c->mask(), c->comparisons());
+                        pinnedPieces.emplace_back(c->function().get(), pieces[k]);
+                    }
+                    ++k;
+                }
+            };
+            const auto &T = graph_->transition(transition_);
+            restrict(T.parametrization, targetParam_, leafPieces_);
+            if (crossingSet_ && T.crossing >= 0)
+                restrict(graph_->transition(T.crossing).parametrization, targetCrossing_, crossingPieces_);
+            // The same object's placement (and pre-placement) in the target set, on the same pair: otherwise
+            // it pulls the object onto the support nearest to where Newton-Raphson starts.
+            for (std::size_t i = 0; i < set.size(); ++i)
+            {
+                if (replaced.count(i))
+                    continue;
+                const constraints::ConstraintConstPtr &c = set.constraint(i);
+                for (const auto &pp : pinnedPieces)
+                    if (c->function()->isPiecewise() && c->function()->sharesLeafPiecesWith(*pp.first))
+                        if (auto f = c->function()->restrictedToLeafPiece(pp.second))
+                        {
+                            replaced[i] = std::make_shared<constraints::Constraint>(f, c->mask(), c->comparisons());
+                            break;
+                        }
+            }
+            std::unique_ptr<constraints::NewtonRaphsonSolver> solver;
+            if (!replaced.empty())
+            {
+                constraints::ConstraintSet pinned;
+                for (std::size_t i = 0; i < set.size(); ++i)
+                {
+                    const auto it = replaced.find(i);
+                    const std::size_t k = pinned.add(it != replaced.end() ? it->second : set.constraint(i), set.level(i));
+                    pinned.setRightHandSide(k, set.rightHandSide(i));
+                }
+                solver = std::make_unique<constraints::NewtonRaphsonSolver>(graph_->space(), std::move(pinned), target_.settings());
+            }
+            return (pinned_[key] = std::move(solver)).get();
         }
 
         void TransitionProjector::holdLockedComponents(const Eigen::Ref<const Eigen::VectorXd> &from,
@@ -507,7 +587,20 @@ namespace ompl_manip
 
         constraints::SolverStatus TransitionProjector::projectTarget(Eigen::Ref<Eigen::VectorXd> q)
         {
-            return target_.solve(q);
+            constraints::NewtonRaphsonSolver *pinned = pinnedSolver();
+            constraints::NewtonRaphsonSolver &solver = pinned ? *pinned : target_;
+            if (pinned)
+                for (std::size_t i = 0; i < target_.constraints().size(); ++i)
+                    pinned->constraints().setRightHandSide(i, target_.constraints().rightHandSide(i));
+            const constraints::SolverStatus status = solver.solve(q);
+            if (status != constraints::SolverStatus::Success)
+                return status;
+            const auto &T = graph_->transition(transition_);
+            if (T.parametrization.leafPieces(q, ws_) != leafPieces_)
+                return constraints::SolverStatus::OtherLeaf;
+            if (crossingSet_ && T.crossing >= 0 && graph_->transition(T.crossing).parametrization.leafPieces(q, ws_) != crossingPieces_)
+                return constraints::SolverStatus::OtherLeaf;
+            return status;
         }
 
         bool TransitionProjector::projectPath(const Eigen::Ref<const Eigen::VectorXd> &q0,

@@ -41,6 +41,8 @@ namespace ompl_manip
             /** Leaf connections: leaf values this close are candidates (connect() then checks the leaf at the
                 solver's tolerance): a leaf reached by crossing is the other's within that tolerance. */
             constexpr double leafMatchTolerance = 1e-3;
+            /** Leaf growth: the shared leaves explored in turn, one per iteration (the latest ones). */
+            constexpr std::size_t maxSharedLeaves = 8;
         }  // namespace
 
         MRRT::MRRT(const ompl::base::SpaceInformationPtr &si) : ompl::base::Planner(si, "MRRT")
@@ -60,6 +62,11 @@ namespace ompl_manip
                                                 &MRRT::getGoalRootInterval, "0:10:100000");
             Planner::declareParam<bool>("leaf_connections", this, &MRRT::setLeafConnections, &MRRT::getLeafConnections,
                                         "0,1");
+            Planner::declareParam<bool>("crossed_connections", this, &MRRT::setCrossedConnections,
+                                        &MRRT::getCrossedConnections, "0,1");
+            Planner::declareParam<bool>("crossed_bridges", this, &MRRT::setCrossedBridges, &MRRT::getCrossedBridges,
+                                        "0,1");
+            Planner::declareParam<unsigned int>("leaf_growth", this, &MRRT::setLeafGrowth, &MRRT::getLeafGrowth, "0:1:100");
             Planner::declareParam<bool>("goal_in_leaf", this, &MRRT::setGoalInLeaf, &MRRT::getGoalInLeaf, "0,1");
             Planner::declareParam<double>("state_bias", this, &MRRT::setStateBias, &MRRT::getStateBias, "0.:0.1:1.");
             Planner::declareParam<std::string>("projector", this, &MRRT::setProjector, &MRRT::getProjector,
@@ -187,6 +194,9 @@ namespace ompl_manip
             nodes_.clear();
             edges_.clear();
             components_.clear();
+            crossings_.clear();
+            bridges_.clear();
+            sharedLeaves_.clear();
             progressNodes_ = 0;
             progressComponents_ = 0;
             if (scratch_)
@@ -207,6 +217,10 @@ namespace ompl_manip
             progressIterations_ = 0;
             goalLeafAttempts_ = 0;
             goalLeafSuccesses_ = 0;
+            bridgeAttempts_ = 0;
+            crossAttempts_ = 0;
+            leafGrowthSteps_ = 0;
+            sharedLeafExtensions_ = 0;
             progressAttempts_ = 0;
             progressConnections_ = 0;
         }
@@ -248,7 +262,14 @@ namespace ompl_manip
                 {
                     if (!n->leafKnown)
                     {
-                        n->leaf = space_->graph().leafOf(loop, space_->configuration(n->state), functions_);
+                        // The value, then the leaf pieces (which surface): equal vectors, equal leaves.
+                        const auto q = space_->configuration(n->state);
+                        const Eigen::VectorXd value = space_->graph().leafOf(loop, q, functions_);
+                        const std::vector<int> pieces = space_->graph().leafPiecesOf(loop, q, functions_);
+                        n->leaf.resize(value.size() + static_cast<Eigen::Index>(pieces.size()));
+                        n->leaf.head(value.size()) = value;
+                        for (std::size_t k = 0; k < pieces.size(); ++k)
+                            n->leaf[value.size() + static_cast<Eigen::Index>(k)] = pieces[k];
                         n->leafKnown = true;
                     }
                     c->inState[n->graphState].push_back(n);
@@ -309,16 +330,17 @@ namespace ompl_manip
                 if (!g.contains(g.transition(t).state, q, functions_, tol))
                     continue;
                 Eigen::VectorXd leaf = g.leafOf(t, q, functions_);
+                std::vector<int> pieces = g.leafPiecesOf(t, q, functions_);
                 auto &list = c->leaves[t];
                 bool known = false;
                 for (const auto &l : list)
-                    if ((l.value - leaf).norm() < 1e-2 && g.onLeaf(t, l.value, q, functions_, tol))
+                    if (l.pieces == pieces && (l.value - leaf).norm() < 1e-2 && g.onLeaf(t, l.value, q, functions_, tol))
                     {
                         known = true;
                         break;
                     }
                 if (!known)
-                    list.push_back(Leaf{std::move(leaf), n});
+                    list.push_back(Leaf{std::move(leaf), std::move(pieces), n});
             }
         }
 
@@ -428,6 +450,21 @@ namespace ompl_manip
             }
         }
 
+        bool MRRT::projectOntoGoalLeaf(GoalLeaf &gl, const Eigen::VectorXd &from, Eigen::VectorXd &q)
+        {
+            graph::TransitionProjector &tp = *gl.projector;
+            tp.setLeafFrom(from);
+            q = from;
+            for (int i : gl.fixed)
+                q[i] = gl.reference[i];
+            if (tp.projectTarget(q) != constraints::SolverStatus::Success ||
+                !space_->configurationSpace().satisfiesBounds(q) || !isValid(q))
+                return false;
+            space_->configuration(scratch_) = q;
+            scratch_->as<graph::GraphStateSpace::StateType>()->graphState = gl.state;
+            return regionGoal_->isSatisfied(scratch_);  // its state by priority, the locks
+        }
+
         bool MRRT::reachGoalInLeaf(Node *n, std::vector<Node *> &added)
         {
             if (n->hidden || n->goal || n->component->hasGoal || !regionGoal_)
@@ -439,17 +476,10 @@ namespace ompl_manip
                     continue;
                 ++goalLeafAttempts_;
                 const Eigen::VectorXd qn = space_->configuration(n->state);
+                Eigen::VectorXd q;
+                if (!projectOntoGoalLeaf(gl, qn, q))
+                    continue;
                 graph::TransitionProjector &tp = *gl.projector;
-                tp.setLeafFrom(qn);
-                Eigen::VectorXd q = qn;
-                for (int i : gl.fixed)
-                    q[i] = gl.reference[i];
-                if (tp.projectTarget(q) != constraints::SolverStatus::Success || !cs.satisfiesBounds(q) || !isValid(q))
-                    continue;
-                space_->configuration(scratch_) = q;
-                scratch_->as<graph::GraphStateSpace::StateType>()->graphState = n->graphState;
-                if (!regionGoal_->isSatisfied(scratch_))
-                    continue;
                 projection::PathProjection path;
                 if (!tp.projectPath(qn, q, path) || cs.distance(path.points.back(), q) > 1e-6 || !pathValid(tp, path))
                     continue;
@@ -470,7 +500,6 @@ namespace ompl_manip
         {
             if (goalLeaves_.empty() || !regionGoal_)
                 return 0;
-            const auto &cs = space_->configurationSpace();
             std::vector<Node *> starts;
             for (auto *n : nodes_)
                 if (n->start)
@@ -483,18 +512,9 @@ namespace ompl_manip
                         return rooted;
                     // The leaf of the region's state through the start (its parametrization at the start:
                     // where the feet stand), the region's locks, the locked coordinates first.
-                    const Eigen::VectorXd qs = space_->configuration(s->state);
-                    graph::TransitionProjector &tp = *gl.projector;
-                    tp.setLeafFrom(qs);
-                    Eigen::VectorXd q = qs;
-                    for (int i : gl.fixed)
-                        q[i] = gl.reference[i];
                     ++goalLeafAttempts_;
-                    if (tp.projectTarget(q) != constraints::SolverStatus::Success || !cs.satisfiesBounds(q) || !isValid(q))
-                        continue;
-                    space_->configuration(scratch_) = q;
-                    scratch_->as<graph::GraphStateSpace::StateType>()->graphState = gl.state;
-                    if (!regionGoal_->isSatisfied(scratch_))  // its state by priority, the locks
+                    Eigen::VectorXd q;
+                    if (!projectOntoGoalLeaf(gl, space_->configuration(s->state), q))
                         continue;
                     Component *c = newComponent();
                     c->hasGoal = true;
@@ -571,7 +591,7 @@ namespace ompl_manip
         }
 
         void MRRT::extend(Node *near, int transition, const Eigen::VectorXd &qrand, std::vector<Node *> &added,
-                          const ompl::base::PlannerTerminationCondition &ptc)
+                          const ompl::base::PlannerTerminationCondition &ptc, Node *crossingPartner)
         {
             const auto &g = space_->graph();
             const auto &cs = space_->configurationSpace();
@@ -599,7 +619,12 @@ namespace ompl_manip
                 graph::TransitionProjector &tp = projector(sub);
                 const auto qc = space_->configuration(current->state);
                 tp.setLeafFrom(qc);
-                if (S.isCrossedFoliation())
+                if (S.isCrossedFoliation() && crossingPartner)
+                {
+                    tp.setCrossingLeafFrom(space_->configuration(crossingPartner->state));
+                    partner = crossingPartner;
+                }
+                else if (S.isCrossedFoliation())
                 {
                     // A leaf of the crossing foliation reached by another component (Sec. 3.2.3).
                     std::vector<const Leaf *> candidates;
@@ -705,6 +730,148 @@ namespace ompl_manip
                 guess = qt;
             }
             ++stats.successes;
+            if (partner && crossedBridges_)
+                bridges_.emplace_back(current, partner);
+        }
+
+        bool MRRT::crossesFoliation(const graph::GraphTransition &T) const
+        {
+            return T.isCrossedFoliation() || (T.isWaypoint() && space_->graph().transition(T.chain.front()).isCrossedFoliation());
+        }
+
+        void MRRT::crossTowardsNearest(Node *n, std::vector<Node *> &added, const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            if (n->hidden)
+                return;
+            const auto &g = space_->graph();
+            for (int t : g.state(n->graphState).outgoing)
+            {
+                const auto &T = g.transition(t);
+                if (T.internal || !crossesFoliation(T) || !crossedFoliation_ || weights_[static_cast<std::size_t>(t)] <= 0.0 || ptc)
+                    continue;
+                const int crossing = g.transition(T.isWaypoint() ? T.chain.front() : t).crossing;
+                Node *best = nullptr;
+                double bestDistance = std::numeric_limits<double>::infinity();
+                for (const auto &c : components_)
+                {
+                    if (c.get() == n->component)
+                        continue;
+                    auto it = c->leaves.find(crossing);
+                    if (it == c->leaves.end())
+                        continue;
+                    for (const auto &l : it->second)
+                    {
+                        const double d = si_->distance(n->state, l.node->state);
+                        if (d < bestDistance)
+                        {
+                            bestDistance = d;
+                            best = l.node;
+                        }
+                    }
+                }
+                if (!best)
+                    continue;
+                ++crossAttempts_;
+                extend(n, t, space_->configuration(best->state), added, ptc, best);
+            }
+        }
+
+        bool MRRT::growOnLeaf(Node *n, Node *m, std::vector<Node *> &added, const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            // RRT-Connect on the shared leaf: a step (the range) of a towards b along the state's loop, then
+            // the roles swap, until the two meet, a step is blocked, or the budget is spent.
+            Node *a = n, *b = m;
+            for (unsigned int k = 0; k < leafGrowth_ && !ptc; ++k)
+            {
+                const int loop = a->graphState >= 0 ? loopOf_[static_cast<std::size_t>(a->graphState)] : -1;
+                if (loop < 0 || a->component == b->component)
+                    return a->component == b->component;
+                const std::size_t before = added.size();
+                ++leafGrowthSteps_;
+                extend(a, loop, space_->configuration(b->state), added, ptc);
+                if (added.size() == before || added.back()->hidden || added.back()->graphState != a->graphState)
+                    return false;
+                Node *reached = added.back();
+                if (connect(reached, b))
+                    return true;
+                a = b;
+                b = reached;
+            }
+            return false;
+        }
+
+        bool MRRT::shareLeaf(Node *n, Node *m)
+        {
+            for (const auto &s : sharedLeaves_)
+                if (s.first->graphState == n->graphState &&
+                    ((s.first->component == n->component && s.second->component == m->component) ||
+                     (s.first->component == m->component && s.second->component == n->component)) &&
+                    (s.first->leaf - n->leaf).norm() <= leafMatchTolerance)
+                    return false;
+            if (sharedLeaves_.size() >= maxSharedLeaves)
+                sharedLeaves_.erase(sharedLeaves_.begin());
+            sharedLeaves_.emplace_back(n, m);
+            return true;
+        }
+
+        void MRRT::exploreSharedLeaves(const Eigen::VectorXd &qrand, std::vector<Node *> &added,
+                                       const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            sharedLeaves_.erase(std::remove_if(sharedLeaves_.begin(), sharedLeaves_.end(),
+                                               [](const std::pair<Node *, Node *> &s) {
+                                                   return s.first->component == s.second->component;
+                                               }),
+                                sharedLeaves_.end());
+            if (sharedLeaves_.empty())
+                return;
+            // One shared leaf per iteration, in turn.
+            const auto s = sharedLeaves_[static_cast<std::size_t>(progressIterations_.load()) % sharedLeaves_.size()];
+            for (Node *side : {s.first, s.second})
+            {
+                    if (ptc || s.first->component == s.second->component)
+                        break;
+                    const int loop = loopOf_[static_cast<std::size_t>(side->graphState)];
+                    auto it = side->component->inState.find(side->graphState);
+                    if (loop < 0 || it == side->component->inState.end())
+                        continue;
+                    Node *near = nullptr;
+                    double best = std::numeric_limits<double>::infinity();
+                    for (Node *k : it->second)
+                    {
+                        if (k->hidden || k->leaf.size() != side->leaf.size() || (k->leaf - side->leaf).norm() > leafMatchTolerance)
+                            continue;
+                        const double d = space_->configurationSpace().distance(space_->configuration(k->state), qrand);
+                        if (d < best)
+                        {
+                            best = d;
+                            near = k;
+                        }
+                    }
+                if (near)
+                {
+                    ++sharedLeafExtensions_;
+                    extend(near, loop, qrand, added, ptc);
+                }
+            }
+        }
+
+        void MRRT::bridge(Node *n, Node *m, std::vector<Node *> &added, const ompl::base::PlannerTerminationCondition &ptc)
+        {
+            if (n->hidden || m->hidden || n->component == m->component || n->graphState != m->graphState)
+                return;
+            const auto &g = space_->graph();
+            const Eigen::VectorXd qn = space_->configuration(n->state), qm = space_->configuration(m->state);
+            for (int t : g.state(n->graphState).outgoing)
+            {
+                const auto &T = g.transition(t);
+                if (T.internal || T.foliation || crossesFoliation(T) || (T.destination == T.origin && !T.isWaypoint()) ||
+                    weights_[static_cast<std::size_t>(t)] <= 0.0 || ptc)
+                    continue;
+                ++bridgeAttempts_;
+                extend(n, t, qm, added, ptc);
+                if (!ptc)
+                    extend(m, t, qn, added, ptc);
+            }
         }
 
         bool MRRT::connectDirected(Node *a, Node *b)
@@ -999,12 +1166,22 @@ namespace ompl_manip
                             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                     }
                 }
+                if (leafGrowth_ > 0 && !sharedLeaves_.empty())
+                    exploreSharedLeaves(qrand, added, ptc);
+                // Crossed connections: the new nodes onto the nearest leaves other components reached.
+                if (crossedConnections_ && crossedFoliation_)
+                    for (std::size_t i = 0, count = added.size(); i < count && !ptc; ++i)
+                        crossTowardsNearest(added[i], added, ptc);
                 // Alg. 3.3: the new nodes pairwise, then each to the nearest nodes of the other components.
                 // A node made on a crossing leaf first tries the node that leaf came from (Sec. 3.2.3).
                 for (const auto &pair : crossings_)
                     if (!ptc)
                         connect(pair.first, pair.second);
                 crossings_.clear();
+                // Crossed-foliation bridges: both ends of a crossing, one step out of their state each.
+                for (std::size_t b = 0; b < bridges_.size() && !ptc; ++b)
+                    bridge(bridges_[b].first, bridges_[b].second, added, ptc);
+                bridges_.clear();
                 for (std::size_t i = 0; i < added.size() && !ptc; ++i)
                     for (std::size_t j = i + 1; j < added.size() && !ptc; ++j)
                         connect(added[i], added[j]);
@@ -1063,8 +1240,10 @@ namespace ompl_manip
                                     best = m;
                                 }
                             }
-                            if (best)
-                                connect(n, best);
+                            // A leaf the two components had not shared before: grow them towards each
+                            // other there (each shared leaf once; then explored, see below).
+                            if (best && !connect(n, best) && leafGrowth_ > 0 && shareLeaf(n, best))
+                                growOnLeaf(n, best, added, ptc);
                         }
                     }
                 // setGoalInLeaf: the new nodes in a goal region's state, projected onto it on their leaf.
@@ -1142,6 +1321,10 @@ namespace ompl_manip
             integer("mrrt_nodes", nodes_.size());
             integer("mrrt_goal_leaf_attempts", goalLeafAttempts_);
             integer("mrrt_goal_leaf_successes", goalLeafSuccesses_);
+            integer("mrrt_bridge_attempts", bridgeAttempts_);
+            integer("mrrt_cross_attempts", crossAttempts_);
+            integer("mrrt_leaf_growth_steps", leafGrowthSteps_);
+            integer("mrrt_shared_leaf_extensions", sharedLeafExtensions_);
             integer("mrrt_components", components_.size());
             integer("mrrt_iterations", progressIterations_.load());
             integer("mrrt_attempts", total.attempts);

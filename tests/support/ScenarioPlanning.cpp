@@ -12,8 +12,12 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace ompl_manip_tests
 {
@@ -22,6 +26,33 @@ namespace ompl_manip_tests
     std::string scenarioFile(const std::string &name)
     {
         return std::string(OMPL_MANIP_SOURCE_DIR) + "/benchmarks/scenarios/" + name;
+    }
+
+    std::string scenarioWithGoal(const std::string &name, const std::string &goalBody)
+    {
+        std::ifstream in(scenarioFile(name));
+        std::stringstream s;
+        s << in.rdbuf();
+        std::string text = s.str();
+        const std::size_t g = text.find("\ngoal:\n"), p = text.find("\nplanners:");
+        if (g == std::string::npos || p == std::string::npos || p < g)
+        {
+            ADD_FAILURE() << scenarioFile(name) << ": no \"goal:\" block followed by \"planners:\"";
+            return text;
+        }
+        text = text.substr(0, g) + "\ngoal:\n" + goalBody + text.substr(p);
+        const std::string rel = "../../demos/models/", abs = std::string(OMPL_MANIP_SOURCE_DIR) + "/demos/models/";
+        for (std::size_t k = text.find(rel); k != std::string::npos; k = text.find(rel, k + abs.size()))
+            text.replace(k, rel.size(), abs);
+        return text;
+    }
+
+    std::string writeTemporaryScenario(const std::string &stem, const std::string &text)
+    {
+        const std::string file =
+            (std::filesystem::temp_directory_path() / (stem + "_" + std::to_string(::getpid()) + ".yaml")).string();
+        std::ofstream(file) << text;
+        return file;
     }
 
     Planned plan(const std::string &scenarioPath, affordance::Guidance guidance, unsigned int seed,

@@ -23,6 +23,15 @@ namespace ompl_manip_tests
     /** \brief A scenario of benchmarks/scenarios by file name. */
     std::string scenarioFile(const std::string &name);
 
+    /** \brief The text of scenario `name` (benchmarks/scenarios) with its goal block (the text after
+        "goal:" up to "planners:") replaced by `goalBody`, model paths made absolute so that the text
+        can be loaded or written anywhere; a test failure if the file lacks either key. */
+    std::string scenarioWithGoal(const std::string &name, const std::string &goalBody);
+
+    /** \brief `text` written to the system's temporary directory as `stem`_<process id>.yaml (parallel
+        runs do not share it); returns the path. */
+    std::string writeTemporaryScenario(const std::string &stem, const std::string &text);
+
     /** \brief Densification of the written path (configuration-space distance). */
     constexpr double kPathStep = 0.005;
 

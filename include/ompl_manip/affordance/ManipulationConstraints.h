@@ -153,6 +153,13 @@ namespace ompl_manip
             {
                 return true;
             }
+            /** \brief The closest pair (object polygon × support polygon): which surface the object stands
+                on, which the parametrization's coordinates do not tell. */
+            int leafPiece(const Eigen::Ref<const Eigen::VectorXd> &q, constraints::FunctionWorkspace &ws) const override;
+            /** \brief Another PlacementFunction on the same object and support polygons (any output). */
+            bool sharesLeafPiecesWith(const constraints::DifferentiableFunction &other) const override;
+            /** \brief The same output on one (object polygon, support polygon) pair. */
+            std::shared_ptr<const constraints::DifferentiableFunction> restrictedToLeafPiece(int piece) const override;
 
         private:
             std::vector<ContactPolygon> objects_, supports_;

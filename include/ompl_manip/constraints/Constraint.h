@@ -205,6 +205,9 @@ namespace ompl_manip
                 negative if a constant is unknown. */
             double jacobianChangeBound(const Eigen::Ref<const Eigen::VectorXd> &q,
                                        const Eigen::Ref<const Eigen::VectorXd> &v, FunctionWorkspace &workspace) const;
+            /** \brief The leaf piece (DifferentiableFunction::leafPiece) of every piecewise function at q, in
+                order: with leaf(), what identifies the leaf through q. */
+            std::vector<int> leafPieces(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &workspace) const;
             /** \brief Whether some function is piecewise-defined (DifferentiableFunction::isPiecewise). */
             bool hasPiecewiseFunction() const;
             /** \brief Whether every piecewise function is on the same piece at a and at b. */

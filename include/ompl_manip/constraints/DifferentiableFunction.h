@@ -182,6 +182,35 @@ namespace ompl_manip
                 (void)ws;
                 return 0;
             }
+            /** \brief Which discrete part of the function's level sets q lies on, for functions used as
+                a foliation's parametrization: two configurations with the same value but different
+                leaf pieces are on different leaves. A placement parametrization gives coordinates in
+                the frame of the closest support polygon, so a foot at the same spot of the floor and of
+                a step has the same value on both; its leaf piece is the closest pair. Constant along
+                any continuous motion on a leaf. 0 by default. */
+            virtual int leafPiece(const Eigen::Ref<const Eigen::VectorXd> &q, FunctionWorkspace &ws) const
+            {
+                (void)q;
+                (void)ws;
+                return 0;
+            }
+            /** \brief The function restricted to one leaf piece (leafPiece), as a function of its own with
+                the same output: a placement parametrization on the one pair of polygons, so that a
+                projection onto a leaf given by a configuration on that piece stays on it wherever
+                Newton-Raphson starts. nullptr if the function cannot be restricted (the default). */
+            virtual std::shared_ptr<const DifferentiableFunction> restrictedToLeafPiece(int piece) const
+            {
+                (void)piece;
+                return nullptr;
+            }
+            /** \brief Whether `other` has the same leaf pieces as this function (restrictedToLeafPiece with the
+                same piece then means the same pair of polygons): an object's placement, pre-placement
+                and parametrization. False by default. */
+            virtual bool sharesLeafPiecesWith(const DifferentiableFunction &other) const
+            {
+                (void)other;
+                return false;
+            }
             /** \brief Whether piece() can differ between two configurations. */
             virtual bool isPiecewise() const
             {

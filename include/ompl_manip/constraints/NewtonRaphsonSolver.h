@@ -35,7 +35,8 @@ namespace ompl_manip
             Diverged,       ///< the error grew beyond bound or became non-finite (q is the last finite iterate)
             Singular,       ///< the Jacobian of the unsatisfied level has rank 0: no direction reduces the error
             OutOfBounds,    ///< not satisfied, and the last step was clamped by the configuration-space bounds
-            InvalidInput    ///< q of the wrong size or not finite
+            InvalidInput,   ///< q of the wrong size or not finite
+            OtherLeaf       ///< converged onto a leaf of the right value on another piece (graph::TransitionProjector)
         };
         const char *solverStatusName(SolverStatus status);
 

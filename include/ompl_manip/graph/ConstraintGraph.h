@@ -31,6 +31,8 @@
 
 #include <ompl/util/ClassForward.h>
 
+#include <map>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -146,11 +148,15 @@ namespace ompl_manip
             /** \brief The leaf of a transition's foliation through q: T.f(q), right-hand sides concatenated. */
             Eigen::VectorXd leafOf(int transition, const Eigen::Ref<const Eigen::VectorXd> &q,
                                    constraints::FunctionWorkspace &ws) const;
+            /** \brief The leaf pieces of T.f at q (ConstraintSet::leafPieces): with leafOf, the leaf through
+                q (a placement parametrization's value does not tell the support surface). */
+            std::vector<int> leafPiecesOf(int transition, const Eigen::Ref<const Eigen::VectorXd> &q,
+                                          constraints::FunctionWorkspace &ws) const;
             /** \brief Whether q lies on the leaf (given by leafOf) of a transition: T.f(q) = leaf. */
             bool onLeaf(int transition, const Eigen::Ref<const Eigen::VectorXd> &leaf,
                         const Eigen::Ref<const Eigen::VectorXd> &q, constraints::FunctionWorkspace &ws,
                         double tolerance = 1e-4) const;
-            /** \brief T.f(q1) = T.f(q2). */
+            /** \brief T.f(q1) = T.f(q2) on the same leaf pieces. */
             bool sameLeaf(int transition, const Eigen::Ref<const Eigen::VectorXd> &q1,
                           const Eigen::Ref<const Eigen::VectorXd> &q2, constraints::FunctionWorkspace &ws,
                           double tolerance = 1e-4) const;
@@ -202,7 +208,8 @@ namespace ompl_manip
             }
             /** \brief Set the leaf to T.f(q) (the motion's start). */
             void setLeafFrom(const Eigen::Ref<const Eigen::VectorXd> &q);
-            /** \brief Crossed-foliation: set the crossing leaf to T_cross.f(q). */
+            /** \brief Crossed-foliation: set the crossing leaf to T_cross.f(q) (after setLeafFrom, which
+                forgets it). */
             void setCrossingLeafFrom(const Eigen::Ref<const Eigen::VectorXd> &q);
             /** \brief Copy from `from` into `to` the coordinates of every configuration-space component that
                 cannot move on the leaf through `from`: those the null space of the reachability set's
@@ -212,7 +219,10 @@ namespace ompl_manip
                 parametrization that is ambiguous far away (a placement complement chooses the closest
                 pair of polygons, Sec. 4.1.2). Call after setLeafFrom(from). */
             void holdLockedComponents(const Eigen::Ref<const Eigen::VectorXd> &from, Eigen::Ref<Eigen::VectorXd> to);
-            /** \brief Project q onto the target (destination ∩ state ∩ leaf [∩ crossing leaf]). */
+            /** \brief Project q onto the target (destination ∩ state ∩ leaf [∩ crossing leaf]). A result whose
+                leaf pieces (ConstraintGraph::leafPiecesOf) are not those of the configurations the leaves
+                were set from is on another leaf of the same value (the foot on the floor where the
+                leaf's foot stands on a step): SolverStatus::OtherLeaf. */
             constraints::SolverStatus projectTarget(Eigen::Ref<Eigen::VectorXd> q);
             /** \brief Continuous projection of the straight path q0 → q1 onto state ∩ leaf. */
             bool projectPath(const Eigen::Ref<const Eigen::VectorXd> &q0, const Eigen::Ref<const Eigen::VectorXd> &q1,
@@ -232,9 +242,19 @@ namespace ompl_manip
             }
 
         private:
+            /** \brief The target solver restricted to the current leaf pieces (made on first use), nullptr
+                if no parametrization function can be restricted. */
+            constraints::NewtonRaphsonSolver *pinnedSolver();
+
             const ConstraintGraph *graph_;
             int transition_;
             std::vector<std::size_t> targetParam_, targetCrossing_, pathParam_;
+            std::vector<int> leafPieces_, crossingPieces_;  // at the configurations the leaves were set from
+            bool crossingSet_{false};
+            /** Target solvers whose piecewise parametrization functions (the leaf's, the crossing leaf's) are
+                restricted to the leaf pieces the leaves were set on (DifferentiableFunction::
+                restrictedToLeafPiece), by pieces (leaf's, then -1 and the crossing's); null: none restricts. */
+            std::map<std::vector<int>, std::unique_ptr<constraints::NewtonRaphsonSolver>> pinned_;
             constraints::NewtonRaphsonSolver target_;
             projection::PathProjectorPtr path_;
             constraints::FunctionWorkspace ws_;

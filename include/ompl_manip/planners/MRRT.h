@@ -29,7 +29,10 @@
  *      mrrt_nodes, mrrt_components, mrrt_iterations, and the totals over all
  *      transitions mrrt_attempts, mrrt_projection_failures,
  *      mrrt_path_projection_failures, mrrt_collisions, mrrt_extension_successes,
- *      mrrt_connections, mrrt_goal_leaf_attempts, mrrt_goal_leaf_successes (setGoalInLeaf)
+ *      mrrt_connections, mrrt_goal_leaf_attempts, mrrt_goal_leaf_successes (setGoalInLeaf),
+ *      mrrt_bridge_attempts (setCrossedBridges: transitions tried from both ends of a crossing),
+ *      mrrt_cross_attempts (crossed-foliation extensions towards the nearest leaf),
+ *      mrrt_leaf_growth_steps (setLeafGrowth)
  *      (all INTEGER); and, for every transition t of the graph,
  *      mrrt_<counter>_<stem(t)> INTEGER for counter in attempts, successes,
  *      projection_failures, path_projection_failures, collisions, connections
@@ -194,6 +197,56 @@ namespace ompl_manip
             {
                 return leafConnections_;
             }
+            /** \brief Crossed connections (on by default; needs setCrossedFoliation): each new node is also
+                extended along every crossed-foliation transition out of its state (weight > 0) onto the
+                leaf of the nearest node (configuration-space distance) of another component that has
+                reached one: RRT-Connect's connection step for crossed foliations. The random
+                crossed-foliation extension of Sec. 3.2.3 picks a leaf at random among all those other
+                components reached, most of which are out of reach of the node (a step two stairs up). */
+            void setCrossedConnections(bool on)
+            {
+                crossedConnections_ = on;
+            }
+            bool getCrossedConnections() const
+            {
+                return crossedConnections_;
+            }
+            /** \brief Leaf growth (default 8 steps; 0: off): when a leaf connection (setLeafConnections) fails
+                on a leaf the two components had not shared before, the two nodes are grown towards each
+                other on it, RRT-Connect style: one step (the range) of one along its state's loop
+                transition towards the other, then the other towards the new node, until they connect, a
+                step is blocked, or this many steps were made. The leaf is remembered (the latest 8 such
+                leaves), and one of them, in turn, is explored at every later iteration by both
+                components: on each side, the node of that leaf nearest to the iteration's random
+                configuration is extended towards it along the loop. Two components reach a common leaf
+                rarely (a crossed foliation: a foot where the other component's stands), and a direct
+                connection there fails when the swing foot must go around an obstacle; random
+                extensions seldom pick the few nodes on that leaf. */
+            void setLeafGrowth(unsigned int steps)
+            {
+                leafGrowth_ = steps;
+            }
+            unsigned int getLeafGrowth() const
+            {
+                return leafGrowth_;
+            }
+            /** \brief Crossed-foliation bridges (on by default): when a crossed-foliation extension from
+                component A reaches node n on the leaf of node m of component B (n and m in one state, on
+                one leaf of the crossing foliation: the landed foot where m's stands), n and m are each
+                extended once along every transition out of that state (not loops, not crossed ones,
+                weight > 0), each towards the other's configuration. A transition whose destination's leaf
+                is fixed by the crossing foliation alone (lifting the other foot: the single support on
+                the shared foot) puts both components on one leaf of the destination, where leaf
+                connections join them; in the original algorithm that needs two random extensions of
+                the right kind from exactly n and m. */
+            void setCrossedBridges(bool on)
+            {
+                crossedBridges_ = on;
+            }
+            bool getCrossedBridges() const
+            {
+                return crossedBridges_;
+            }
             /** \brief Nearest nodes of each other component a new node tries to connect to (Alg. 3.3 tries
                 the new nodes pairwise; this adds RRT-Connect's connection to the roadmap). */
             void setConnectionAttempts(unsigned int n)
@@ -332,6 +385,7 @@ namespace ompl_manip
             struct Leaf
             {
                 Eigen::VectorXd value;
+                std::vector<int> pieces;  // ConstraintGraph::leafPiecesOf: which surface, where values alias
                 Node *node;
             };
             struct Component
@@ -358,7 +412,21 @@ namespace ompl_manip
             int chooseTransition(int graphState);
             /** \brief Alg. 3.2 (and way-point chains); appends the new nodes. */
             void extend(Node *near, int transition, const Eigen::VectorXd &qrand, std::vector<Node *> &added,
-                        const ompl::base::PlannerTerminationCondition &ptc);
+                        const ompl::base::PlannerTerminationCondition &ptc, Node *crossingPartner = nullptr);
+            /** \brief setLeafGrowth: n and m (other components, one state, one leaf) grown towards each other
+                on their leaf; true if they were joined. */
+            bool growOnLeaf(Node *n, Node *m, std::vector<Node *> &added, const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief setLeafGrowth: remember a leaf n and m share (the latest few); false if it was known. */
+            bool shareLeaf(Node *n, Node *m);
+            /** \brief setLeafGrowth: on one shared leaf (in turn), each side's node nearest to qrand extended
+                towards it along the loop (random exploration of that leaf by both components). */
+            void exploreSharedLeaves(const Eigen::VectorXd &qrand, std::vector<Node *> &added,
+                                     const ompl::base::PlannerTerminationCondition &ptc);
+            /** \brief A crossed-foliation transition, or a way-point chain that starts with one. */
+            bool crossesFoliation(const graph::GraphTransition &T) const;
+            /** \brief setCrossedConnections: n extended along each crossed-foliation transition out of its
+                state onto the leaf of the nearest node of another component that has one. */
+            void crossTowardsNearest(Node *n, std::vector<Node *> &added, const ompl::base::PlannerTerminationCondition &ptc);
             /** \brief Alg. 3.3 between two nodes of different components; merges them on success. */
             bool connect(Node *a, Node *b);
             bool connectDirected(Node *a, Node *b);
@@ -367,12 +435,27 @@ namespace ompl_manip
             bool validPrefix(graph::TransitionProjector &tp, projection::PathProjection &path, bool *collided = nullptr);
             /** \brief The walker's settings: the validity-checking resolution as configuration-space step. */
             model::WalkSettings walkSettings() const;
+            /** \brief setCrossedBridges: n (a crossed-foliation extension's end) and m (the node whose leaf
+                it reached) extended along each transition out of their state, each towards the other. */
+            void bridge(Node *n, Node *m, std::vector<Node *> &added, const ompl::base::PlannerTerminationCondition &ptc);
             /** \brief The planner's walker (scratch reused from walk to walk). */
             model::PathWalker &pathWalker();
             /** \brief Whether the whole path is collision-free (connections: all or nothing). */
             bool pathValid(graph::TransitionProjector &tp, const projection::PathProjection &path);
             bool isValid(const Eigen::Ref<const Eigen::VectorXd> &q);
             graph::TransitionProjector &projector(int transition);
+            struct GoalLeaf
+            {
+                int state;  // the region's graph state
+                int loop;   // its loop transition: the leaf, the motion
+                Eigen::VectorXd reference;
+                std::vector<int> fixed;
+                std::unique_ptr<graph::TransitionProjector> projector;  // target: the loop's and the region's locks
+            };
+            /** \brief setGoalInLeaf: q (in: the configuration `from`, on its leaf) projected onto the region
+                within the leaf of `from`, the region's locked coordinates first; true if the result is
+                within bounds, valid and in the region. */
+            bool projectOntoGoalLeaf(GoalLeaf &gl, const Eigen::VectorXd &from, Eigen::VectorXd &q);
             /** \brief setGoalInLeaf: the goal regions' projectors for this solve() (none if the goal is not a
                 graph::GraphGoalRegion or the option is off). */
             void prepareGoalLeaves(const ompl::base::Goal *goal);
@@ -391,20 +474,17 @@ namespace ompl_manip
             bool localTargets_{false};
             bool crossedFoliation_{true};
             bool leafConnections_{true};
+            bool crossedBridges_{true};
+            bool crossedConnections_{true};
             std::vector<int> loopOf_;  // graph state -> its loop transition (-1: none)
             unsigned int connectionAttempts_{1};
             unsigned int goalRootInterval_{200};
             bool goalInLeaf_{true};
-            struct GoalLeaf
-            {
-                int state;  // the region's graph state
-                int loop;   // its loop transition: the leaf, the motion
-                Eigen::VectorXd reference;
-                std::vector<int> fixed;
-                std::unique_ptr<graph::TransitionProjector> projector;  // target: the loop's and the region's locks
-            };
             std::vector<GoalLeaf> goalLeaves_;
             std::uint64_t goalLeafAttempts_{0}, goalLeafSuccesses_{0};
+            std::uint64_t bridgeAttempts_{0}, crossAttempts_{0}, leafGrowthSteps_{0}, sharedLeafExtensions_{0};
+            std::vector<std::pair<Node *, Node *>> sharedLeaves_;  // setLeafGrowth: leaves two components share
+            unsigned int leafGrowth_{8};
             double stateBias_{1.0};
             projection::ProjectorType projector_{projection::ProjectorType::Progressive};
             std::string weightSpec_;
@@ -423,6 +503,7 @@ namespace ompl_manip
             std::vector<std::unique_ptr<Component>> components_;
             std::vector<TransitionStatistics> statistics_;
             std::vector<std::pair<Node *, Node *>> crossings_;  // new node, node of the targeted crossing leaf
+            std::vector<std::pair<Node *, Node *>> bridges_;    // setCrossedBridges: chain end, partner
             ManipulationPathPtr solution_;
             ompl::RNG rng_;
             std::function<std::shared_ptr<ompl::NearestNeighbors<Node *>>()> nnFactory_;  // null: OMPL's default

@@ -590,15 +590,21 @@ namespace ompl_manip
             constraints::NewtonRaphsonSolver *pinned = pinnedSolver();
             constraints::NewtonRaphsonSolver &solver = pinned ? *pinned : target_;
             if (pinned)
+            {
+                pinned->settings() = target_.settings();
                 for (std::size_t i = 0; i < target_.constraints().size(); ++i)
                     pinned->constraints().setRightHandSide(i, target_.constraints().rightHandSide(i));
+            }
             const constraints::SolverStatus status = solver.solve(q);
             if (status != constraints::SolverStatus::Success)
                 return status;
             const auto &T = graph_->transition(transition_);
-            if (T.parametrization.leafPieces(q, ws_) != leafPieces_)
+            // leafPieces_ is empty only if the leaf was never set (the default right-hand sides) or no
+            // function of the leaf is piecewise: nothing to compare then.
+            if (!leafPieces_.empty() && T.parametrization.leafPieces(q, ws_) != leafPieces_)
                 return constraints::SolverStatus::OtherLeaf;
-            if (crossingSet_ && T.crossing >= 0 && graph_->transition(T.crossing).parametrization.leafPieces(q, ws_) != crossingPieces_)
+            if (crossingSet_ && T.crossing >= 0 &&
+                graph_->transition(T.crossing).parametrization.leafPieces(q, ws_) != crossingPieces_)
                 return constraints::SolverStatus::OtherLeaf;
             return status;
         }

@@ -828,25 +828,25 @@ namespace ompl_manip
             const auto s = sharedLeaves_[static_cast<std::size_t>(progressIterations_.load()) % sharedLeaves_.size()];
             for (Node *side : {s.first, s.second})
             {
-                    if (ptc || s.first->component == s.second->component)
-                        break;
-                    const int loop = loopOf_[static_cast<std::size_t>(side->graphState)];
-                    auto it = side->component->inState.find(side->graphState);
-                    if (loop < 0 || it == side->component->inState.end())
+                if (ptc || s.first->component == s.second->component)
+                    break;
+                const int loop = loopOf_[static_cast<std::size_t>(side->graphState)];
+                auto it = side->component->inState.find(side->graphState);
+                if (loop < 0 || it == side->component->inState.end())
+                    continue;
+                Node *near = nullptr;
+                double best = std::numeric_limits<double>::infinity();
+                for (Node *k : it->second)
+                {
+                    if (k->hidden || k->leaf.size() != side->leaf.size() || (k->leaf - side->leaf).norm() > leafMatchTolerance)
                         continue;
-                    Node *near = nullptr;
-                    double best = std::numeric_limits<double>::infinity();
-                    for (Node *k : it->second)
+                    const double d = space_->configurationSpace().distance(space_->configuration(k->state), qrand);
+                    if (d < best)
                     {
-                        if (k->hidden || k->leaf.size() != side->leaf.size() || (k->leaf - side->leaf).norm() > leafMatchTolerance)
-                            continue;
-                        const double d = space_->configurationSpace().distance(space_->configuration(k->state), qrand);
-                        if (d < best)
-                        {
-                            best = d;
-                            near = k;
-                        }
+                        best = d;
+                        near = k;
                     }
+                }
                 if (near)
                 {
                     ++sharedLeafExtensions_;

@@ -105,6 +105,8 @@ set(OMPL_MANIP_SOURCES
   src/planners/ContinuousRRT.cpp
   src/planners/ManipulationPath.cpp
   src/planners/ManipulationPathGeometric.cpp
+  src/planners/ManipulationPathOptimizer.cpp
+  src/planners/TimeParameterization.cpp
   src/planners/MRRT.cpp
   src/graph/ConstraintGraph.cpp
   src/graph/GraphStateSpace.cpp

@@ -15,3 +15,9 @@ ompl_manip_add_benchmark(bench_constrained_planning bench_constrained_planning.c
 ompl_manip_add_benchmark(bench_path_projection bench_path_projection.cpp)
 ompl_manip_add_benchmark(bench_mrrt bench_mrrt.cpp)
 ompl_manip_add_benchmark(bench_stability bench_stability.cpp)
+# Path optimization and time parameterization; every optimized path also goes through the tests'
+# independent path checker (tests/support/PathChecker.cpp: its own URDF, FK, residuals and FCL).
+ompl_manip_add_benchmark(bench_path_optimization bench_path_optimization.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/PathChecker.cpp)
+target_include_directories(bench_path_optimization PRIVATE ${PROJECT_SOURCE_DIR}/tests/support ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(bench_path_optimization ${urdfdom_LIBRARIES} assimp::assimp tinyxml2::tinyxml2 yaml-cpp fcl)

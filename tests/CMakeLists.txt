@@ -159,6 +159,10 @@ target_link_libraries(test_thesis_scenarios PRIVATE ompl_manip_test_planning)
 ompl_manip_add_test(test_thesis_scenario_plans LABELS slow TIMEOUT 1200 test_thesis_scenarios.cpp)
 target_compile_definitions(test_thesis_scenario_plans PRIVATE OMPL_MANIP_THESIS_PLANS)
 target_link_libraries(test_thesis_scenario_plans PRIVATE ompl_manip_test_planning)
+# Manipulation path optimization and time parameterization, checked with the path checker.
+ompl_manip_add_test(test_path_optimization TIMEOUT 900 test_path_optimization.cpp)
+target_include_directories(test_path_optimization PRIVATE ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(test_path_optimization PRIVATE ompl_manip_test_planning ${urdfdom_LIBRARIES})
 # util::InterruptScope, the projectors and spaces under it, planners::Interruptible
 ompl_manip_add_test(test_interrupt test_interrupt.cpp)
 # collision layer, bad input: malformed meshes, scales, primitive sizes, COLLADA node graphs

@@ -339,7 +339,38 @@ TEST_F(CliTest, PlanWritesThePathOfEachPlannerKind)
         if (planner == "MRRT_waypoint")
         {
             EXPECT_THAT(r.out, HasSubstr("manipulation path: "));
+            EXPECT_THAT(r.out, HasSubstr("optimized path: "));
             EXPECT_FALSE(json.get_child("segments").empty());
+            // The raw path next to the optimized one, and the optimization's figures.
+            EXPECT_FALSE(json.get_child("raw.segments").empty());
+            EXPECT_FALSE(json.get_child("raw.states").empty());
+            EXPECT_LE(json.get<double>("optimization.length"), json.get<double>("optimization.raw_length"));
+            EXPECT_GE(json.get<double>("optimization.length"), json.get<double>("optimization.straight_distance"));
+            // The trajectory, as JSON and CSV, from rest to rest.
+            const fs::path tj = out / "tiny_ball_trajectory.json", tc = out / "tiny_ball_trajectory.csv";
+            ASSERT_TRUE(fs::exists(tj) && fs::exists(tc));
+            boost::property_tree::ptree trajectory;
+            std::istringstream tin(readFile(tj));
+            ASSERT_NO_THROW(boost::property_tree::read_json(tin, trajectory));
+            EXPECT_GT(trajectory.get<double>("duration"), 0.0);
+            const auto &samples = trajectory.get_child("samples");
+            ASSERT_GE(samples.size(), 2u);
+            EXPECT_EQ(samples.front().second.get_child("q").size(), 13u);
+            EXPECT_EQ(samples.front().second.get_child("v").size(), 12u);
+            for (const auto *sample : {&samples.front().second, &samples.back().second})
+                for (const auto &v : sample->get_child("v"))
+                    EXPECT_EQ(v.second.get_value<double>(), 0.0);
+            const std::string csv = readFile(tc);
+            EXPECT_EQ(csv.rfind("time,segment,transition,q0,", 0), 0u);
+            EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), samples.size() + 1);
+            // --optimize 0: no optimization, the raw path is the path.
+            const Result raw = run("plan " + quote(scenario.string()) + " --planner " + planner +
+                                   " --time 10 --optimize 0 --output " + quote(out.string()));
+            ASSERT_EQ(raw.status, 0) << raw.out << raw.err;
+            EXPECT_THAT(raw.out, Not(HasSubstr("optimized path: ")));
+            const Result bad = run("plan " + quote(scenario.string()) + " --optimize -1");
+            EXPECT_EQ(bad.status, 2);
+            EXPECT_THAT(bad.err, HasSubstr("--optimize"));
         }
         else
             EXPECT_EQ(states.front().second.get<std::string>("graph_state"), "free");

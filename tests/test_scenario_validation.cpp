@@ -222,6 +222,12 @@ TEST_F(ScenarioValidation, TimeRunsMarginAndInterpolationDensity)
         {"graph: {placement_margin: 1.5}\n", "graph.placement_margin", "1.5", true},
         {"graph: {max_points_per_unit_length: 0.5}\n", "graph.max_points_per_unit_length", "0.5", true},
         {"graph: {max_points_per_unit_length: 1e7}\n", "graph.max_points_per_unit_length", "1e7", true},
+        {"optimize: -1\n", "optimize", "-1", true},
+        {"optimize: 2000000\n", "optimize", "2000000", true},
+        {"timing: {acceleration: 0}\n", "timing.acceleration", "0", true},
+        {"timing: {velocity: -2}\n", "timing.velocity", "-2", true},
+        {"timing: {period: .nan}\n", "timing.period", ".nan", true},
+        {"timing: {jerk: 1}\n", "timing", "jerk", true},
     };
     for (const Case &c : cases)
     {
@@ -239,6 +245,13 @@ TEST_F(ScenarioValidation, TimeRunsMarginAndInterpolationDensity)
     EXPECT_EQ(s.runs, 1000000u);
     EXPECT_EQ(s.placementMargin, 1.0);
     EXPECT_EQ(s.maxPointsPerUnitLength, 1e6);
+    EXPECT_EQ(s.optimizeTime, 1.0);  // the default
+    const tools::Scenario t = tools::loadScenarioString(
+        appended("optimize: 0\ntiming: {acceleration: 3.5, velocity: 0.5, period: 0.02}\n"), source, dataDir);
+    EXPECT_EQ(t.optimizeTime, 0.0);
+    EXPECT_EQ(t.timing.acceleration, 3.5);
+    EXPECT_EQ(t.timing.velocity, 0.5);
+    EXPECT_EQ(t.timing.period, 0.02);
 }
 
 TEST_F(ScenarioValidation, SeedsAreDecimalIntegersOfTheFullRange)

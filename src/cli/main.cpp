@@ -1,8 +1,8 @@
 /* ompl-manip — the command-line program of ompl_manip: plan, benchmark and draw the constraint
  * graphs of a scenario file (tools/Scenario.h).
  *
- *   ompl-manip plan SCENARIO [--planner NAME] [--time T] [--seed S] [--output DIR]
- *   ompl-manip benchmark SCENARIO [--runs N] [--time T] [--seed S] [--output DIR] [--no-plots]
+ *   ompl-manip plan SCENARIO [--planner NAME] [--time T] [--optimize T] [--seed S] [--output DIR]
+ *   ompl-manip benchmark SCENARIO [--runs N] [--time T] [--optimize T] [--seed S] [--output DIR] [--no-plots]
  *   ompl-manip graph SCENARIO [--guidance none|states|waypoint|all] [--output DIR]
  *   ompl-manip --help | help [VERB] | VERB --help
  *
@@ -16,6 +16,8 @@
 #include <ompl_manip/graph/ConstraintGraph.h>
 #include <ompl_manip/graph/GraphStateSpace.h>
 #include <ompl_manip/planners/MRRT.h>
+#include <ompl_manip/planners/ManipulationPathOptimizer.h>
+#include <ompl_manip/planners/TimeParameterization.h>
 #include <ompl_manip/tools/BenchmarkRunner.h>
 #include <ompl_manip/tools/PlannerRegistry.h>
 #include <ompl_manip/tools/ScenarioPlanners.h>
@@ -81,6 +83,9 @@ namespace
 
     const OptionHelp verboseOption{"--verbose", "", "show OMPL's informational messages"};
     const OptionHelp helpOption{"--help", "", "this help (also -h)"};
+    const OptionHelp optimizeOption{"--optimize", "T",
+                                    "seconds of manipulation path optimization after a solved run, 0: none\n"
+                                    "                       (default: the scenario's optimize, else 1)"};
     const OptionHelp pluginOption{"--plugin-path", "DIR",
                                   "also load the planner plugins of DIR (repeatable; searched after\n"
                                   "                       $OMPL_MANIP_PLUGIN_PATH and the default directory)"};
@@ -88,24 +93,31 @@ namespace
     const std::vector<VerbHelp> &verbs()
     {
         static const std::vector<VerbHelp> v{
-            {"plan", "plan SCENARIO [--planner NAME] [--time T] [--seed S] [--output DIR]",
+            {"plan", "plan SCENARIO [--planner NAME] [--time T] [--optimize T] [--seed S] [--output DIR]",
              "one run of one planner of the scenario",
              {{"--planner", "NAME", "the scenario planner to run (default: the first one listed)"},
               {"--time", "T", "time limit in seconds (default: the scenario's time_limit)"},
+              optimizeOption,
               {"--seed", "S", "ompl::RNG seed, 1 to 4294967295 in decimal digits (default: the scenario's seed)"},
               {"--output", "DIR", "output directory, created if missing (default: the scenario's output)"},
               pluginOption,
               verboseOption,
               helpOption},
              "Prints the planner status and the solve time; for MRRT also the manipulation path, one\n"
-             "segment per line (transition, interpolation points, length). Writes\n"
-             "DIR/<name>_path.json: for MRRT ManipulationPath::writeJson (segments and the densified\n"
-             "states with their transitions), for other planners the configurations of the geometric\n"
-             "path with their graph states. Exit status 0 if an exact solution was found, 1 if not."},
-            {"benchmark", "benchmark SCENARIO [--runs N] [--time T] [--seed S] [--output DIR] [--no-plots]",
+             "segment per line (transition, interpolation points, length), then the optimized path\n"
+             "(ManipulationPathOptimizer, --optimize seconds) and its time parameterization (URDF\n"
+             "velocity limits, the scenario's timing). Writes DIR/<name>_path.json: for MRRT\n"
+             "ManipulationPath::writeJson of the optimized path (segments and the densified states\n"
+             "with their transitions) with the planner's own path under \"raw\" and the optimization's\n"
+             "figures under \"optimization\"; DIR/<name>_trajectory.json and .csv (time, segment,\n"
+             "transition, configuration, velocity, sampled every timing.period s and at every stop);\n"
+             "for other planners the configurations of the geometric path with their graph states.\n"
+             "Exit status 0 if an exact solution was found, 1 if not."},
+            {"benchmark", "benchmark SCENARIO [--runs N] [--time T] [--optimize T] [--seed S] [--output DIR] [--no-plots]",
              "every planner of the scenario, repeatedly, with ompl::tools::Benchmark",
              {{"--runs", "N", "runs per planner (default: the scenario's runs)"},
               {"--time", "T", "time limit of one run in seconds (default: the scenario's time_limit)"},
+              optimizeOption,
               {"--seed", "S", "ompl::RNG seed, 1 to 4294967295 in decimal digits (default: the scenario's seed)"},
               {"--output", "DIR", "output directory, created if missing (default: the scenario's output)"},
               {"--no-plots", "", "do not draw DIR/<name>.png"},
@@ -231,6 +243,7 @@ namespace
         std::string scenario;
         std::optional<std::string> planner;
         std::optional<double> time;
+        std::optional<double> optimize;
         std::optional<unsigned int> seed;
         std::optional<std::string> output;
         std::optional<unsigned int> runs;
@@ -349,6 +362,18 @@ namespace
         a.planner = text("planner");
         if (auto v = text("time"))
             a.time = parsePositiveDouble("--time", *v, a.verb);
+        if (auto v = text("optimize"))
+        {
+            errno = 0;
+            char *end = nullptr;
+            const double t = std::strtod(v->c_str(), &end);
+            if (v->empty() || *end != '\0' || errno != 0 || !std::isfinite(t) || t < 0.0 ||
+                t > tools::ScenarioLimits::maxTimeLimit)
+                throw UsageError("--optimize expects a number of seconds from 0 to " +
+                                     number(tools::ScenarioLimits::maxTimeLimit) + ", not '" + *v + "'",
+                                 a.verb);
+            a.optimize = t;
+        }
         if (auto v = text("seed"))
         {
             const std::optional<unsigned int> seed = tools::parseSeed(*v);
@@ -498,16 +523,76 @@ namespace
         }
         if (mrrt && mrrt->manipulationPath() && exact)
         {
-            const planners::ManipulationPath &path = *mrrt->manipulationPath();
-            std::cout << "manipulation path: " << path.segments().size() << " segment(s), length " << path.length()
+            const planners::ManipulationPath &raw = *mrrt->manipulationPath();
+            std::cout << "manipulation path: " << raw.segments().size() << " segment(s), length " << raw.length()
                       << "\n";
-            path.printSummary(std::cout);
+            raw.printSummary(std::cout);
+            const double optimizeTime = a.optimize.value_or(scenario.optimizeTime);
+            planners::PathOptimizationStatistics stats;
+            planners::ManipulationPath path = raw;
+            if (optimizeTime > 0.0)
+            {
+                planners::ManipulationPathOptimizer optimizer(ss->getSpaceInformation());
+                path = optimizer.optimize(raw, optimizeTime, &stats);
+                std::cout << "optimized path: " << path.segments().size() << " segment(s), length " << path.length()
+                          << " (raw " << raw.length() << ", ratio " << std::setprecision(3)
+                          << (path.length() > 0.0 ? raw.length() / path.length() : 1.0) << std::defaultfloat
+                          << std::setprecision(6) << "), " << stats.shortcuts << " shortcut(s), " << stats.partialShortcuts
+                          << " partial, " << stats.merges << " merge(s) in " << stats.attempts << " attempt(s), "
+                          << std::fixed << std::setprecision(3) << stats.seconds << " s" << std::defaultfloat
+                          << std::setprecision(6) << "\n";
+                path.printSummary(std::cout);
+            }
+            const auto ips = path.interpolationPoints();
+            const double straight =
+                ips.empty() ? 0.0 : path.space()->configurationSpace().distance(ips.front().q, ips.back().q);
+            std::cout << "straight configuration distance from start to goal: " << straight << "\n";
+            // The file: the optimized path as ManipulationPath::writeJson writes it, with the raw path and
+            // the optimization's figures as two more members.
+            std::ostringstream optimizedJson, rawJson;
+            path.writeJson(optimizedJson, problem.collisionStep);
+            raw.writeJson(rawJson, problem.collisionStep);
+            std::string text = optimizedJson.str();
+            const std::size_t close = text.rfind('}');
+            std::ostringstream extra;
+            // (No time in the file: a seed reproduces the file, see `plan` in README.)
+            extra << std::setprecision(10) << ",\n  \"optimization\": {\"budget_s\": " << optimizeTime
+                  << ", \"interrupted\": " << (stats.interrupted ? "true" : "false") << ", \"raw_length\": " << raw.length()
+                  << ", \"length\": " << path.length() << ", \"straight_distance\": " << straight
+                  << ", \"shortcuts\": " << stats.shortcuts << ", \"partial_shortcuts\": " << stats.partialShortcuts
+                  << ", \"merges\": " << stats.merges << ", \"attempts\": " << stats.attempts << "},\n  \"raw\": ";
+            std::string rawText = rawJson.str();
+            while (!rawText.empty() && rawText.back() == '\n')
+                rawText.pop_back();
+            // text up to its closing brace ends with the "states" list; the two members follow it.
+            text.erase(close);
+            while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+                text.pop_back();
+            text += extra.str() + rawText + "\n}\n";
             std::ofstream out(file);
-            path.writeJson(out, problem.collisionStep);
+            out << text;
             if (!out)
                 throw std::runtime_error("cannot write '" + file + "'");
             std::cout << "path written to " << file << " (densified every " << problem.collisionStep << ")"
                       << std::endl;
+
+            // The trajectory: URDF velocity limits, the scenario's acceleration limit.
+            const planners::TimingLimits limits = planners::TimingLimits::fromDevice(
+                *problem.device, scenario.timing.acceleration, scenario.timing.velocity);
+            const planners::Trajectory trajectory = planners::timeParameterize(path, limits, problem.collisionStep);
+            double peakV = 0.0, peakA = 0.0;
+            trajectory.peakRatios(peakV, peakA);
+            const std::string trajectoryBase = joinPath(dir, scenario.name + "_trajectory");
+            std::ofstream tj(trajectoryBase + ".json"), tc(trajectoryBase + ".csv");
+            trajectory.writeJson(tj, scenario.timing.period, path.space()->graph());
+            trajectory.writeCsv(tc, scenario.timing.period, path.space()->graph());
+            if (!tj || !tc)
+                throw std::runtime_error("cannot write '" + trajectoryBase + ".json' or '.csv'");
+            std::cout << "trajectory: " << std::fixed << std::setprecision(3) << trajectory.duration() << " s, "
+                      << trajectory.stops().size() << " stops, peak velocity " << std::setprecision(3) << peakV
+                      << " and acceleration " << peakA << " of their limits" << std::defaultfloat << std::setprecision(6)
+                      << ", written to " << trajectoryBase << ".json and .csv (every " << scenario.timing.period
+                      << " s)" << std::endl;
         }
         else if (exact)
         {
@@ -529,6 +614,7 @@ namespace
         tools::BenchmarkOptions options;
         options.runs = a.runs;
         options.timeLimit = a.time;
+        options.optimizeTime = a.optimize;
         options.outputDirectory = outputDirectory(a, world.scenario());
         options.progress = &std::cerr;
         tools::BenchmarkRunner runner(world, options);

@@ -842,6 +842,9 @@ namespace ompl_manip
                     default:
                         fail("joint '" + ujoint.name + "' has an unsupported type");
                 }
+                if (ujoint.limits && ujoint.limits->velocity > 0.0 && std::isfinite(ujoint.limits->velocity) &&
+                    (j.type == JointType::Revolute || j.type == JointType::Continuous || j.type == JointType::Prismatic))
+                    j.velocityLimit = ujoint.limits->velocity;
                 if (j.type == JointType::Revolute || j.type == JointType::Continuous || j.type == JointType::Prismatic)
                 {
                     const double n = axis.norm();

@@ -1,11 +1,14 @@
 #include "ompl_manip/tools/BenchmarkRunner.h"
 
 #include "ompl_manip/planners/MRRT.h"
+#include "ompl_manip/planners/ManipulationPathOptimizer.h"
 #include "ompl_manip/tools/ComparisonBenchmark.h"
 #include "ompl_manip/tools/ScenarioPlanners.h"
 #include "ompl_manip/tools/ScenarioWorld.h"
 
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
 
 #include <chrono>
 #include <cmath>
@@ -73,12 +76,22 @@ namespace ompl_manip
         {
             PlannerBenchmarkResult r;
             r.planner = plannerDisplayName(planner.name);
-            std::vector<double> times;
+            std::vector<double> times, lengths, optimized, optimizeTimes;
             double nodes = 0.0;
             for (const auto &run : planner.runs)
             {
                 ++r.runs;
                 r.solved += runSolvedExactly(run);
+                if (runSolvedExactly(run))
+                {
+                    const double l = runProperty<double>(run, "solution length REAL", -1.0);
+                    if (l >= 0.0)
+                    {
+                        lengths.push_back(l);
+                        optimized.push_back(runProperty<double>(run, "simplified solution length REAL", l));
+                        optimizeTimes.push_back(runProperty<double>(run, "simplification time REAL", 0.0));
+                    }
+                }
                 // Every run counts, solved or not (an unsolved run with the time OMPL recorded).
                 times.push_back(runProperty<double>(run, "time REAL", 0.0));
                 nodes += runProperty<double>(run, "graph states INTEGER", 0.0);
@@ -93,6 +106,9 @@ namespace ompl_manip
                 r.meanTime = sum / double(r.runs);
             }
             r.medianTime = median(times);
+            r.medianLength = median(lengths);
+            r.medianOptimizedLength = median(optimized);
+            r.medianOptimizeTime = median(optimizeTimes);
             return r;
         }
 
@@ -143,11 +159,48 @@ namespace ompl_manip
                     << ", \"success\": " << jsonNumber(p.success) << ", \"median_s\": " << jsonNumber(p.medianTime)
                     << ", \"mean_nodes\": " << jsonNumber(p.meanNodes) << ", \"mean_s\": " << jsonNumber(p.meanTime)
                     << ", \"runs\": " << p.runs << ", \"solved\": " << p.solved << ", \"type\": " << jsonString(p.type)
-                    << ", \"graph\": " << jsonString(p.graph) << "}";
+                    << ", \"graph\": " << jsonString(p.graph) << ", \"median_length\": " << jsonNumber(p.medianLength)
+                    << ", \"median_optimized_length\": " << jsonNumber(p.medianOptimizedLength)
+                    << ", \"median_optimize_s\": " << jsonNumber(p.medianOptimizeTime) << "}";
             }
-            out << "], \"runs\": " << runs << ", \"time_limit_s\": " << jsonNumber(timeLimit) << ", \"seed\": " << seed
+            out << "], \"runs\": " << runs << ", \"time_limit_s\": " << jsonNumber(timeLimit)
+                << ", \"optimize_s\": " << jsonNumber(optimizeTime) << ", \"seed\": " << seed
                 << "}";
             return out.str();
+        }
+
+        static void optimizeRun(const ompl::base::PlannerPtr &planner, double seconds, ot::Benchmark::RunProperties &run)
+        {
+            const ompl::base::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
+            if (!pdef || !pdef->hasSolution())
+                return;
+            const auto ptc = ompl::base::timedPlannerTerminationCondition(seconds);
+            const auto started = ompl::time::now();
+            if (!planners::optimizeSolutionPath(pdef, ptc))
+            {
+                // Not a manipulation path: OMPL's simplifier, under the same budget.
+                auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
+                if (!path)
+                    return;
+                ompl::geometric::PathSimplifier simplifier(planner->getSpaceInformation(), pdef->getGoal());
+                simplifier.simplify(*path, ptc);
+            }
+            const double used = ompl::time::seconds(ompl::time::now() - started);
+            auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
+            if (!path)
+                return;
+            // As ompl::tools::Benchmark records its own simplification.
+            run["simplification time REAL"] = toText(used);
+            run["simplified solution length REAL"] = toText(path->length());
+            run["simplified solution smoothness REAL"] = toText(path->smoothness());
+            run["simplified solution clearance REAL"] = toText(path->clearance());
+            run["simplified solution segments INTEGER"] = std::to_string(path->getStateCount() - 1);
+            run["simplified correct solution BOOLEAN"] = std::to_string(path->check());
+            const ompl::base::StateSpacePtr &space = planner->getSpaceInformation()->getStateSpace();
+            const unsigned int factor = space->getValidSegmentCountFactor();
+            space->setValidSegmentCountFactor(factor * 4);
+            run["simplified correct solution strict BOOLEAN"] = std::to_string(path->check());
+            space->setValidSegmentCountFactor(factor);
         }
 
         BenchmarkRunner::BenchmarkRunner(ScenarioWorld &world, BenchmarkOptions options)
@@ -160,6 +213,10 @@ namespace ompl_manip
             const Scenario &scenario = world_.scenario();
             const unsigned int runs = options_.runs.value_or(scenario.runs);
             const double timeLimit = options_.timeLimit.value_or(scenario.timeLimit);
+            const double optimizeTime = options_.optimizeTime.value_or(scenario.optimizeTime);
+            if (!(optimizeTime >= 0.0) || !std::isfinite(optimizeTime))
+                throw std::invalid_argument("benchmark of '" + scenario.name + "': the optimization time must be 0 or a "
+                                            "positive number of seconds, not " + toText(optimizeTime));
             if (runs == 0)
                 throw std::invalid_argument("benchmark of '" + scenario.name + "': the run count must be positive");
             if (!(timeLimit > 0.0) || !std::isfinite(timeLimit))
@@ -210,6 +267,8 @@ namespace ompl_manip
             std::size_t done = 0;
             const auto started = std::chrono::steady_clock::now();
             auto postRun = [&](const ompl::base::PlannerPtr &planner, ot::Benchmark::RunProperties &run) {
+                if (optimizeTime > 0.0 && runSolvedExactly(run))
+                    optimizeRun(planner, optimizeTime, run);
                 ++done;
                 if (!options_.progress)
                     return;
@@ -281,7 +340,7 @@ namespace ompl_manip
             // not saved, and OMPL's simplification of every solution (PathSimplifier through our state
             // space: its simplified_* columns, correct_solution included, go to the database; the
             // recorded `time` stays the planner's solve time alone).
-            const ot::Benchmark::Request request(timeLimit, 4096.0, runs, 0.05, false, false, true);
+            const ot::Benchmark::Request request(timeLimit, 4096.0, runs, 0.05, false, false, false);
             if (options_.progress)
                 *options_.progress << "== " << scenario.name << ": " << scenario.planners.size() << " planner(s) x "
                                    << runs << " run(s) of at most " << toText(timeLimit) << " s" << std::endl;
@@ -295,6 +354,7 @@ namespace ompl_manip
             result.scenario = scenario.name;
             result.runs = runs;
             result.timeLimit = timeLimit;
+            result.optimizeTime = optimizeTime;
             result.seed = ompl::RNG::getSeed();
             for (const auto &planner : merged->getRecordedExperimentData().planners)
             {

@@ -87,7 +87,7 @@ namespace ompl_manip
                         fail(root, "", "the scenario is empty", std::nullopt,
                              "expected a map with name, models, start, goal and planners");
                     checkKeys(root, "", {"name", "models", "disable_collisions", "rules", "graph", "start", "goal",
-                                         "planners", "time_limit", "runs", "seed", "output"});
+                                         "planners", "time_limit", "runs", "seed", "output", "optimize", "timing"});
                     s.name = string(required(root, "", "name"), "name");
                     if (!validIdentifier(s.name, false))
                         fail(root["name"], "name", "invalid experiment name", s.name,
@@ -212,6 +212,22 @@ namespace ompl_manip
                         s.seed = seed(n);
                     if (const YAML::Node n = root["output"])
                         s.output = string(n, "output");
+                    if (const YAML::Node n = root["optimize"])
+                        s.optimizeTime = atMost(n, "optimize", positive(n, "optimize", true), ScenarioLimits::maxTimeLimit,
+                                                "seconds");
+                    if (const YAML::Node t = root["timing"])
+                    {
+                        checkKeys(t, "timing", {"acceleration", "velocity", "period"});
+                        if (const YAML::Node n = t["acceleration"])
+                            s.timing.acceleration = atMost(n, "timing.acceleration", positive(n, "timing.acceleration", false),
+                                                           ScenarioLimits::maxTimingValue, "per second squared");
+                        if (const YAML::Node n = t["velocity"])
+                            s.timing.velocity = atMost(n, "timing.velocity", positive(n, "timing.velocity", false),
+                                                       ScenarioLimits::maxTimingValue, "per second");
+                        if (const YAML::Node n = t["period"])
+                            s.timing.period = atMost(n, "timing.period", positive(n, "timing.period", false),
+                                                     ScenarioLimits::maxTimeLimit, "seconds");
+                    }
                 }
 
             private:

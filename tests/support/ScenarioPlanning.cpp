@@ -95,6 +95,8 @@ namespace ompl_manip_tests
         }
         if (!p.solved || !mrrt || !mrrt->manipulationPath())
             return p;
+        p.setup = ss;
+        p.path = mrrt->manipulationPath();
         std::ostringstream json, summary;
         mrrt->manipulationPath()->writeJson(json, kPathStep);
         mrrt->manipulationPath()->printSummary(summary);

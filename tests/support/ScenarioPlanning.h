@@ -10,6 +10,9 @@
 
 #include <ompl_manip/affordance/GraphFactory.h>
 #include <ompl_manip/model/Device.h>
+#include <ompl_manip/planners/ManipulationPath.h>
+
+#include <ompl/geometric/SimpleSetup.h>
 
 #include <gtest/gtest.h>
 
@@ -46,6 +49,8 @@ namespace ompl_manip_tests
         std::vector<Eigen::VectorXd> omplBefore;  // the solution's states before interpolate()
         std::shared_ptr<const ompl_manip::model::Device> device;
         std::string summary;                      // ManipulationPath::printSummary
+        ompl::geometric::SimpleSetupPtr setup;    // the solved setup (its problem definition holds the solution)
+        std::shared_ptr<const ompl_manip::planners::ManipulationPath> path;  // MRRT's manipulation path
         std::string statistics;                   // MRRT::printTransitionStatistics of the last solve
     };
 

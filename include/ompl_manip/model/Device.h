@@ -116,6 +116,9 @@ namespace ompl_manip
             Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};  ///< unit axis in the joint frame
             int component{-1};  ///< configuration-space component, -1 if fixed
             int iq{-1}, iv{-1}, nq{0}, nv{0};
+            /** URDF <limit velocity> (rad/s or m/s, for each of the joint's nv velocity coordinates); 0: the
+                URDF gives none (floating and planar roots, a continuous joint without <limit>). */
+            double velocityLimit{0.0};
         };
 
         /** \brief A named frame attached to a link (every link is also a frame of the same name). */

@@ -86,6 +86,9 @@ namespace ompl_manip
         {
             std::optional<unsigned int> runs;  ///< runs per planner (default: the scenario's)
             std::optional<double> timeLimit;   ///< seconds per run (default: the scenario's)
+            /** \brief Seconds of path optimization after each solved run (default: the scenario's
+                `optimize`); 0: none. */
+            std::optional<double> optimizeTime;
             /** \brief If set, ompl::RNG::setSeed(seed) is called before the setups and planners are
                 built. Leave it unset when the caller seeded OMPL before building the ScenarioWorld (as
                 `ompl-manip` does: that is the only way the world's own random choices are covered). */
@@ -109,6 +112,11 @@ namespace ompl_manip
             double medianTime{0.0};
             double meanTime{0.0};   ///< mean of the same times
             double meanNodes{0.0};  ///< mean of `graph states` (vertices of getPlannerData) over all runs
+            /** \brief Medians over the runs with an exact solution of `solution length`, `simplified solution
+                length` (the optimized path) and `simplification time` (0 for none). */
+            double medianLength{0.0};
+            double medianOptimizedLength{0.0};
+            double medianOptimizeTime{0.0};
         };
 
         /** \brief Summary of one planner of an experiment (type and graph left empty). */
@@ -120,11 +128,13 @@ namespace ompl_manip
             std::vector<PlannerBenchmarkResult> planners;  ///< in the scenario's order
             unsigned int runs{0};
             double timeLimit{0.0};
+            double optimizeTime{0.0};
             unsigned long seed{0};  ///< ompl::RNG::getSeed() during the benchmark
             std::string log, jsonFile;  ///< paths written
 
             /** \brief One line: {"scenario": …, "results": [{"planner", "success", "median_s",
-                "mean_nodes", "mean_s", "runs", "solved", "type", "graph"}, …], "runs", "time_limit_s",
+                "mean_nodes", "mean_s", "runs", "solved", "type", "graph", "median_length",
+                "median_optimized_length", "median_optimize_s"}, …], "runs", "time_limit_s", "optimize_s",
                 "seed"}. */
             std::string json() const;
         };
@@ -132,8 +142,16 @@ namespace ompl_manip
         /** \brief Runs a scenario's benchmark and writes its log and JSON.
 
             Request: the time limit, 4096 MB, the run count, progress polled every 0.05 s, OMPL's
-            progress bar off (the runner prints its own line per run), console output not saved, no
-            path simplification (so the recorded time is the planner's alone). Each run prints
+            progress bar off (the runner prints its own line per run), console output not saved, and
+            OMPL's own simplification off. Instead, after each run with an exact solution, the
+            post-run event optimizes it for at most the optimize time: a manipulation path (MRRT's
+            ManipulationPathGeometric) with planners::ManipulationPathOptimizer, any other path with
+            OMPL's PathSimplifier under the same time budget; the run then gets OMPL's own
+            simplified-solution properties (`simplification time`, `simplified solution length`,
+            `… smoothness`, `… clearance`, `… segments`, `simplified correct solution` and `… strict`,
+            computed as ompl::tools::Benchmark computes them), so that the database and Planner
+            Arena show them where they show OMPL's. The recorded `time` stays the planner's. Each
+            run prints
             `[run i/N] <planner>  solved|unsolved  <time> s  (elapsed <s> s)` to the progress
             stream, i counting over all runs of all planners (N = runs × planners). */
         class BenchmarkRunner

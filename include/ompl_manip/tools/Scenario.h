@@ -42,6 +42,11 @@
  *   runs: 20                               # 1 to 1e6
  *   seed: 1                                # 1 to 4294967295 (ompl::RNG refuses 0)
  *   output: results/ur5_ball_in_box        # relative to the current directory (empty: the runner's default)
+ *   optimize: 1                            # s of path optimization after each solved run (0: none; default 1)
+ *   timing:                                # time parameterization of `plan` (all optional)
+ *     acceleration: 2                      # limit of every joint (rad/s², m/s²; default 2)
+ *     velocity: 1                          # limit of joints without a URDF one (default 1)
+ *     period: 0.01                         # sampling period of the trajectory written (s)
  *
  * Object poses (start.objects, goal.objects) are world poses of the object's root link. They become
  * the root joint's coordinates relative to its frame (models[i].pose): for a floating root the
@@ -94,7 +99,8 @@
  *     (0, 1)) and at least E / 1e6 (a motion across the space is checked within PathWalker's
  *     default budget of 1e6 samples);
  *   - graph.max_points_per_unit_length: 1 to 1e6;
- *   - time_limit: > 0 and at most 1e6 s;  runs: 1 to 1e6;
+ *   - time_limit: > 0 and at most 1e6 s;  runs: 1 to 1e6;  optimize: 0 to 1e6 s;
+ *   - timing.acceleration, timing.velocity: > 0 and at most 1e4; timing.period: > 0 and at most 1e6 s;
  *   - seed: 1 to 4294967295 (the values ompl::RNG's seed generator tells apart), decimal digits
  *     only: "0x1", "+1", "1.5", "-1", "", "007" are errors (so is `--seed` on the command line);
  *   - rules[i].gripper and .handle: valid ECMAScript regular expressions of at most 1000
@@ -141,6 +147,7 @@ namespace ompl_manip
             static constexpr double minPointsPerUnitLength = 1.0;
             static constexpr double maxPointsPerUnitLength = 1e6;
             static constexpr double maxTimeLimit = 1e6;     ///< seconds
+            static constexpr double maxTimingValue = 1e4;   ///< timing.acceleration, timing.velocity
             static constexpr unsigned int maxRuns = 1000000;
             static constexpr unsigned long maxSeed = 4294967295ul;
             static constexpr std::size_t maxPatternLength = 1000;
@@ -214,6 +221,18 @@ namespace ompl_manip
             unsigned int runs{10};
             unsigned int seed{1};
             std::string output;  ///< as written (relative to the working directory)
+            /** \brief `optimize`: seconds of manipulation path optimization (planners::ManipulationPathOptimizer)
+                after each solved run of `plan` and `benchmark`; 0: none. */
+            double optimizeTime{1.0};
+            /** \brief `timing`: the time parameterization of `plan` (planners::timeParameterize): the
+                acceleration limit of every joint, the velocity limit of joints without a URDF one (floating
+                and planar roots, objects), the sampling period of the trajectory written (s). */
+            struct Timing
+            {
+                double acceleration{2.0};
+                double velocity{1.0};
+                double period{0.01};
+            } timing;
             /** \brief The YAML line (1-based) of each key path read ("planners[1].graph"), for messages. */
             std::map<std::string, int> lines;
         };

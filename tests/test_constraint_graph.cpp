@@ -276,8 +276,9 @@ namespace
         EXPECT_LT(cs.distance(segments.back().last(), p.goal), 1e-9);
 
         // Densified manipulation path: continuous, labelled, collision-free.
+        // (One state when the start is a goal: a configuration is not repeated.)
         const auto dense = mp->densify(step);
-        ASSERT_GE(dense.size(), 2u);
+        ASSERT_GE(dense.size(), 1u);
         EXPECT_LT(cs.distance(dense.front().q, p.start), 1e-9);
         EXPECT_LT(cs.distance(dense.back().q, p.goal), 1e-9);
         for (std::size_t i = 1; i < dense.size(); ++i)
@@ -289,7 +290,8 @@ namespace
 
         auto *path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
         ASSERT_NE(path, nullptr);
-        ASSERT_GE(path->getStateCount(), 2u);
+        ASSERT_GE(path->getStateCount(), 1u);
+        EXPECT_TRUE(path->check());
         EXPECT_LT(cs.distance(p.space->configuration(path->getState(0)), p.start), 1e-9);
         EXPECT_LT(cs.distance(p.space->configuration(path->getState(path->getStateCount() - 1)), p.goal), 1e-9);
         for (std::size_t i = 0; i < path->getStateCount(); ++i)

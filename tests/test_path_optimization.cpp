@@ -473,3 +473,44 @@ TEST(PathOptimization, CertifiesEveryMotionAgainstTheValidityChecker)
         closest = std::min(closest, cs.distance(c.q, centre));
     EXPECT_GT(closest, radius - 0.02) << "the optimized path crosses the obstacle (radius " << radius << ")";
 }
+
+TEST(PathOptimization, SegmentsThatGoNowhereAreNoMotions)
+{
+    // A loop segment of zero length (two equal IPs, as a connection between equal configurations
+    // makes) inside a planned path: the OMPL path of the IPs has no motion of zero length (which
+    // GraphMotionValidator refuses), PathGeometric::check() holds, and the optimizer drops it.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const auto planned =
+        ompl_manip_tests::plan(ompl_manip_tests::scenarioFile("ur5_ball_in_box.yaml"), affordance::Guidance::Waypoints, 2);
+    ASSERT_TRUE(planned.solved);
+    const planners::ManipulationPath &raw = *planned.path;
+    const auto &g = raw.space()->graph();
+    planners::ManipulationPath path(raw.space());
+    const int loop = g.findTransition("loop | free");
+    ASSERT_GE(loop, 0);
+    // At the start (in the free state): the loop of the free state, going nowhere, then the path.
+    const Eigen::VectorXd start = raw.segments().front().first();
+    constraints::FunctionWorkspace fws;
+    const bool inserted = g.contains(g.transition(loop).state, start, fws);
+    planners::ManipulationSegment still;
+    still.transition = loop;
+    still.name = g.transition(loop).name;
+    still.points = {start, start};
+    still.leaf = g.leafOf(loop, start, fws);
+    path.append(still);
+    for (const auto &s : raw.segments())
+        path.append(s);
+    ASSERT_TRUE(inserted);
+    ASSERT_EQ(path.segments().size(), raw.segments().size() + 1);
+    const auto &si = planned.setup->getSpaceInformation();
+    const auto ips = path.interpolationPoints();
+    for (std::size_t i = 1; i < ips.size(); ++i)
+        EXPECT_FALSE(ips[i].q == ips[i - 1].q) << "IP " << i << " repeats the one before";
+    planners::ManipulationPathGeometric geometric(si, path, 0.0);
+    EXPECT_TRUE(geometric.check());
+    planners::ManipulationPathGeometric dense(si, path, 0.02);
+    EXPECT_TRUE(dense.check());
+    planners::ManipulationPathOptimizer optimizer(si);
+    const auto out = optimizer.optimize(path, ompl::base::PlannerTerminationCondition([] { return true; }));
+    EXPECT_EQ(out.segments().size(), raw.segments().size());
+}

@@ -51,10 +51,13 @@ namespace ompl_manip
                                              " samples");
                 if (s.reversed)
                     std::reverse(samples.begin(), samples.end());
-                // The first sample of a segment is the last of the previous one.
+                // The first sample of a segment is the last of the previous one. A sample equal to the
+                // one before it (a segment that goes nowhere) is left out: a motion of zero length is no
+                // motion (GraphMotionValidator refuses it), and PathGeometric::check() would fail on it.
                 std::size_t first = (k > 0 && !out.empty()) ? 1 : 0;
                 for (std::size_t i = first; i < samples.size(); ++i)
-                    out.push_back(std::move(samples[i]));
+                    if (out.empty() || !(cs.distance(out.back().q, samples[i].q) == 0.0))
+                        out.push_back(std::move(samples[i]));
             }
             return out;
         }
@@ -62,12 +65,18 @@ namespace ompl_manip
         std::vector<LabelledConfiguration> ManipulationPath::interpolationPoints() const
         {
             std::vector<LabelledConfiguration> out;
+            const auto &cs = space_->configurationSpace();
             for (std::size_t k = 0; k < segments_.size(); ++k)
             {
                 const auto &s = segments_[k];
                 const std::size_t n = s.points.size();
+                // As densify(): an IP equal to the one before it is left out.
                 for (std::size_t i = (k == 0 ? 0 : 1); i < n; ++i)
-                    out.push_back({s.points[s.reversed ? n - 1 - i : i], static_cast<int>(k), s.transition});
+                {
+                    const Eigen::VectorXd &q = s.points[s.reversed ? n - 1 - i : i];
+                    if (out.empty() || !(cs.distance(out.back().q, q) == 0.0))
+                        out.push_back({q, static_cast<int>(k), s.transition});
+                }
             }
             return out;
         }

@@ -315,11 +315,32 @@ namespace ompl_manip
             stats.inputLength = path.length();
             stats.inputSegments = path.segments().size();
 
+            // The segments as pieces, without repeated IPs (the first of equal ones is kept, so that the
+            // generating first IP, and with it every chord's curve, stays); a loop that goes nowhere is
+            // dropped, a transition to another state that goes nowhere (a change of state in place) kept.
             std::vector<Piece> pieces;
+            bool known = !path.segments().empty();
             for (const auto &s : path.segments())
-                if (s.transition >= 0 && s.points.size() >= 2)
-                    pieces.push_back(Piece{s, true});
-            if (pieces.size() != path.segments().size() || pieces.empty())
+            {
+                if (s.transition < 0 || s.transition >= static_cast<int>(I.graph->transitionCount()) ||
+                    s.points.size() < 2)
+                {
+                    known = false;
+                    break;
+                }
+                Piece p{s, true};
+                auto &P = p.segment.points;
+                P.erase(std::unique(P.begin(), P.end(),
+                                    [&](const Eigen::VectorXd &x, const Eigen::VectorXd &y) { return cs.distance(x, y) == 0.0; }),
+                        P.end());
+                const auto &T = I.graph->transition(s.transition);
+                if (P.size() < 2 && T.origin == T.destination)
+                    continue;
+                if (P.size() < 2)
+                    P.push_back(P.front());
+                pieces.push_back(std::move(p));
+            }
+            if (!known || pieces.empty())
             {
                 // A single-point path, or segments this optimizer does not know: nothing to shorten.
                 stats.outputLength = stats.inputLength;

@@ -84,9 +84,11 @@ namespace ompl_manip
             double length() const;
 
             /** \brief Configurations along the path in traversal order, at most `step` apart (configuration-
-                space distance) inside each segment, each on its segment's continuous projected path. */
+                space distance) inside each segment, each on its segment's continuous projected path; a
+                configuration equal to the one before it is left out (a segment of zero length adds none). */
             std::vector<LabelledConfiguration> densify(double step) const;
-            /** \brief The IPs in traversal order (consecutive IPs of a segment are joined by the projection of
+            /** \brief The IPs in traversal order, without repeats (an IP equal to the one before it is left
+                out: OMPL's motion validation refuses a motion of zero length) (consecutive IPs of a segment are joined by the projection of
                 the straight segment between them, which GraphStateSpace::interpolate reproduces). */
             std::vector<LabelledConfiguration> interpolationPoints() const;
             /** \brief The densified path (at most `step` apart; step <= 0: the IPs only) as an OMPL path of

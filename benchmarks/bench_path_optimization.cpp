@@ -145,7 +145,10 @@ int main(int argc, char **argv)
             row.duration.push_back(planners::timeParameterize(path, limits, problem.collisionStep).duration());
             std::cout << name << " run " << i << ": raw " << raw.length() << " (" << raw.segments().size()
                       << " segments), optimized " << path.length() << " (" << path.segments().size() << "), "
-                      << stats.seconds << " s, trajectory " << row.duration.back() << " s" << std::endl;
+                      << stats.seconds << " s (" << stats.attempts << " attempts: " << stats.shortcuts << " shortcuts, "
+                      << stats.partialShortcuts << " partial, " << stats.turnShifts << " turns, " << stats.merges
+                      << " merges, " << stats.rejectedWalks << " walks refused), trajectory " << row.duration.back() << " s"
+                      << std::endl;
         }
         rows.push_back(std::move(row));
     }

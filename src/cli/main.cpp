@@ -133,7 +133,12 @@ namespace
              "and mean over all runs, an unsolved run counting with the time it was given; nodes =\n"
              "mean graph_states) and, as its last line, one JSON object:\n"
              "  {\"scenario\": NAME, \"results\": [{\"planner\": P, \"success\": 0..1, \"median_s\": S,\n"
-             "   \"mean_nodes\": N, ...}, ...], ...}"},
+             "   \"mean_nodes\": N, \"median_length\": L, \"median_optimized_length\": L,\n"
+             "   \"median_optimize_s\": S, ...}, ...], ...}\n"
+             "After each solved run the path is optimized (--optimize seconds: MRRT's manipulation\n"
+             "paths by ManipulationPathOptimizer, other paths by OMPL's PathSimplifier) and the run\n"
+             "gets OMPL's simplified-solution columns (simplified_solution_length, simplification_time,\n"
+             "simplified_correct_solution, ...)."},
             {"graph", "graph SCENARIO [--guidance none|states|waypoint|all] [--output DIR]",
              "write the constraint graphs of the scenario as Graphviz files",
              {{"--guidance", "G", "none, states, waypoint or all (default: the guidances of the scenario's planners)"},
@@ -635,16 +640,21 @@ namespace
             width = std::max(width, p.planner.size() + 2);
         std::cout << std::left << std::setw(int(width)) << "planner" << std::right << std::setw(6) << "runs"
                   << std::setw(9) << "success" << std::setw(11) << "median s" << std::setw(11) << "mean s"
-                  << std::setw(12) << "mean nodes" << "\n";
+                  << std::setw(12) << "mean nodes" << std::setw(10) << "length" << std::setw(10) << "optim."
+                  << std::setw(10) << "optim. s" << "\n";
         for (const auto &p : result.planners)
             std::cout << std::left << std::setw(int(width)) << p.planner << std::right << std::setw(6) << p.runs
                       << std::fixed << std::setprecision(2) << std::setw(9) << p.success << std::setprecision(4)
                       << std::setw(11) << p.medianTime << std::setw(11) << p.meanTime << std::setprecision(1)
-                      << std::setw(12) << p.meanNodes << std::defaultfloat << "\n";
+                      << std::setw(12) << p.meanNodes << std::setprecision(2) << std::setw(10) << p.medianLength
+                      << std::setw(10) << p.medianOptimizedLength << std::setprecision(3) << std::setw(10)
+                      << p.medianOptimizeTime << std::defaultfloat << "\n";
         std::cout << "(" << result.runs << " runs of at most " << result.timeLimit << " s per planner, seed "
                   << result.seed << ". success: fraction of runs with an exact solution; median s, mean s:\n"
                      " solve time over all runs, an unsolved run counting with the time it was given; mean nodes:\n"
-                     " graph_states, the vertices of the planner's getPlannerData)\n";
+                     " graph_states, the vertices of the planner's getPlannerData; length, optim., optim. s: medians over\n"
+                     " the solved runs of the solution length, the optimized (simplified) length and the optimization\n"
+                     " time, --optimize " << result.optimizeTime << " s)\n";
         std::cout << "log: " << result.log << "\n";
         std::cout << "database: " << (database.empty() ? std::string("(not written)") : database) << "\n";
         std::cout << "plot: " << (plot.empty() ? std::string("(not written)") : plot) << "\n";

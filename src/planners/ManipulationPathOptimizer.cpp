@@ -48,6 +48,8 @@ namespace ompl_manip
         {
             /** Relative shortening below which a candidate motion is not worth a change. */
             constexpr double minimumGain = 1e-3;
+            /** Relative shortening of the whole path that resets the stall count. */
+            constexpr double progressGain = 1e-2;
         }  // namespace
 
         struct ManipulationPathOptimizer::Impl
@@ -606,6 +608,7 @@ namespace ompl_manip
                     return true;
                 };
                 std::vector<Piece> next;
+                std::vector<std::size_t> connected;  // pieces holding a re-projected chord: certified first
                 double newLength = 0.0;
                 std::size_t p = 1;
                 while (p < ips.size())
@@ -623,6 +626,7 @@ namespace ompl_manip
                             std::vector<Eigen::VectorXd> points;
                             if (!connect(p, points))
                                 return false;
+                            connected.push_back(next.size());
                             chain.insert(chain.end(), points.begin() + 1, points.end());
                         }
                         else
@@ -648,6 +652,10 @@ namespace ompl_manip
                     oldLength += chainLength(cs, q.segment.points);
                 if (!(newLength < oldLength * (1.0 - minimumGain)))
                     return false;
+                // The pieces with a new chord first (where a collision is likely), then the turned ones.
+                for (std::size_t k : connected)
+                    if (!I.certify(next[k]))
+                        return false;
                 for (Piece &q : next)
                     if (!I.certify(q))
                         return false;
@@ -675,12 +683,14 @@ namespace ompl_manip
                             if (std::abs(d) > M_PI)
                                 chords.emplace_back(p, d);
                         }
-                        for (std::size_t x = 0; x < chords.size() && !again && !ptc(); ++x)
-                            for (std::size_t y = x + 1; y < chords.size() && !again && !ptc(); ++y)
+                        std::size_t tried = 0;  // at most maxStall_ pairs per pass and joint
+                        for (std::size_t x = 0; x < chords.size() && !again && !ptc() && tried < maxStall_; ++x)
+                            for (std::size_t y = x + 1; y < chords.size() && !again && !ptc() && tried < maxStall_; ++y)
                             {
                                 const double sign = chords[x].second < 0.0 ? 1.0 : -1.0;
                                 if ((chords[y].second > 0.0) != (sign > 0.0))
                                     continue;
+                                ++tried;
                                 if (shiftAttempt(which, chords[x].first, chords[y].first, sign))
                                     again = any = true;
                             }
@@ -703,7 +713,17 @@ namespace ompl_manip
                     if (to >= from + 2 && attempt(from, to, false))
                         ++stats.shortcuts;
                 }
+                // Stalled: maxStall_ attempts in a row that did not bring the length 1 % below what it
+                // was when the count started (small gains keep coming on a long path; they are not
+                // worth the time).
                 std::size_t stall = 0;
+                auto lengthNow = [&]() {
+                    double l = 0.0;
+                    for (const Piece &q : pieces)
+                        l += chainLength(cs, q.segment.points);
+                    return l;
+                };
+                double reference = lengthNow();
                 while (!ptc() && stall < maxStall_ && stats.attempts < maxAttempts_ && ips.size() >= 3)
                 {
                     const std::size_t to = static_cast<std::size_t>(rng_.uniformInt(2, static_cast<int>(ips.size()) - 1));
@@ -720,10 +740,15 @@ namespace ompl_manip
                     if (attempt(from, to, partial))
                     {
                         ++(partial ? stats.partialShortcuts : stats.shortcuts);
-                        stall = 0;
+                        const double l = lengthNow();
+                        if (l < reference * (1.0 - progressGain))
+                        {
+                            reference = l;
+                            stall = 0;
+                            continue;
+                        }
                     }
-                    else
-                        ++stall;
+                    ++stall;
                 }
                 if (turnCoordinates.empty() || !shiftPass())
                     break;

@@ -45,7 +45,8 @@
  *
  * Work is bounded: the optimizer stops when the termination condition holds (it is also polled
  * inside every path projection and collision walk), after maxStallAttempts consecutive attempts
- * that shortened nothing, or after maxAttempts attempts.
+ * that did not shorten the whole path by 1 % (counted from the last time one did), or after
+ * maxAttempts attempts.
  */
 #ifndef OMPL_MANIP_PLANNERS_MANIPULATION_PATH_OPTIMIZER_
 #define OMPL_MANIP_PLANNERS_MANIPULATION_PATH_OPTIMIZER_
@@ -107,8 +108,8 @@ namespace ompl_manip
             {
                 return partialFraction_;
             }
-            /** \brief Consecutive attempts without a shorter path after which optimize() stops (default
-                100). */
+            /** \brief Consecutive attempts that do not shorten the path by 1 % after which optimize() stops
+                (default 100). */
             void setMaxStallAttempts(std::size_t n)
             {
                 maxStall_ = n;

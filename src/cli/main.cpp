@@ -24,6 +24,7 @@
 #include <ompl_manip/tools/ScenarioWorld.h>
 
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -601,6 +602,16 @@ namespace
         }
         else if (exact)
         {
+            // Other planners: OMPL's simplifier under the same budget, as `benchmark` does.
+            const double optimizeTime = a.optimize.value_or(scenario.optimizeTime);
+            if (optimizeTime > 0.0)
+            {
+                const double before = ss->getSolutionPath().length();
+                ompl::geometric::PathSimplifier simplifier(ss->getSpaceInformation(), ss->getGoal());
+                simplifier.simplify(ss->getSolutionPath(), ompl::base::timedPlannerTerminationCondition(optimizeTime), false);
+                std::cout << "simplified path (PathSimplifier, " << optimizeTime << " s): length " << before << " -> "
+                          << ss->getSolutionPath().length() << "\n";
+            }
             const ompl::geometric::PathGeometric &path = ss->getSolutionPath();
             std::cout << "path: " << path.getStateCount() << " states, length " << path.length() << "\n";
             std::ofstream out(file);

@@ -182,8 +182,9 @@ namespace ompl_manip
                 auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());
                 if (!path)
                     return;
+                // atLeastOnce false: the budget holds (OMPL's first round alone took minutes on the humanoid).
                 ompl::geometric::PathSimplifier simplifier(planner->getSpaceInformation(), pdef->getGoal());
-                simplifier.simplify(*path, ptc);
+                simplifier.simplify(*path, ptc, false);
             }
             const double used = ompl::time::seconds(ompl::time::now() - started);
             auto path = std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(pdef->getSolutionPath());

@@ -425,13 +425,18 @@ TEST_F(CliTest, BenchmarkWritesLogDatabaseAndJson)
         // MRRT's own counters and OMPL's node counts are columns of the runs table.
         const std::vector<std::string> columns = query("SELECT name FROM pragma_table_info('runs')");
         for (const char *column : {"graph_states", "mrrt_nodes", "mrrt_attempts", "time", "solved",
-                                   "simplified_correct_solution"})
+                                   "simplified_correct_solution", "simplified_solution_length", "simplification_time"})
             EXPECT_NE(std::find(columns.begin(), columns.end(), column), columns.end()) << column;
         // OMPL's own verdicts on MRRT's solutions (PathGeometric::check() through our motion validator),
         // before and after its PathSimplifier: every solved run is a correct solution, of every planner.
         EXPECT_EQ(query("SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE "
                         "r.solved = 1 AND (r.correct_solution != 1 OR "
                         "r.simplified_correct_solution != 1)"),
+                  std::vector<std::string>{"0"});
+        // The optimization (the simplified columns) never lengthens a path, and keeps to its budget of 1 s
+        // (plus what one walk or projection in progress takes). OMPL writes solution_length with 6 digits.
+        EXPECT_EQ(query("SELECT COUNT(*) FROM runs WHERE simplified_solution_length > solution_length * (1 + 1e-5) "
+                        "OR simplification_time > 2"),
                   std::vector<std::string>{"0"});
         // (tiny_ball is seldom solved within 0.5 s: test_ompl_interfaces checks solved paths of the main
         // scenario through the same OMPL calls.)
@@ -456,7 +461,10 @@ TEST_F(CliTest, BenchmarkWritesLogDatabaseAndJson)
         EXPECT_LE(success, 1.0);
         EXPECT_GT(p.get<double>("median_s"), 0.0);
         EXPECT_GE(p.get<double>("mean_nodes"), 0.0);
+        EXPECT_LE(p.get<double>("median_optimized_length"), p.get<double>("median_length") + 1e-9);
+        EXPECT_GE(p.get<double>("median_optimize_s"), 0.0);
     }
+    EXPECT_EQ(json.get<double>("optimize_s"), 1.0);
     EXPECT_EQ(names, plannerNames);
     // The same JSON is in the output directory.
     EXPECT_EQ(lines(readFile(out / "tiny_ball.json")).back(), outLines.back());

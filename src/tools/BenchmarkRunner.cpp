@@ -268,7 +268,8 @@ namespace ompl_manip
             std::size_t done = 0;
             const auto started = std::chrono::steady_clock::now();
             auto postRun = [&](const ompl::base::PlannerPtr &planner, ot::Benchmark::RunProperties &run) {
-                if (optimizeTime > 0.0 && runSolvedExactly(run))
+                // As OMPL simplifies: every run with a solution path, exact or approximate.
+                if (optimizeTime > 0.0)
                     optimizeRun(planner, optimizeTime, run);
                 ++done;
                 if (!options_.progress)

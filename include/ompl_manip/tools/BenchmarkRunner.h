@@ -143,7 +143,8 @@ namespace ompl_manip
 
             Request: the time limit, 4096 MB, the run count, progress polled every 0.05 s, OMPL's
             progress bar off (the runner prints its own line per run), console output not saved, and
-            OMPL's own simplification off. Instead, after each run with an exact solution, the
+            OMPL's own simplification off. Instead, after each run with a solution path (exact or
+            approximate, as OMPL simplifies), the
             post-run event optimizes it for at most the optimize time: a manipulation path (MRRT's
             ManipulationPathGeometric) with planners::ManipulationPathOptimizer, any other path with
             OMPL's PathSimplifier under the same time budget; the run then gets OMPL's own

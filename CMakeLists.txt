@@ -71,7 +71,8 @@ set(OMPL_MANIP_INSTALL_PLUGINDIR "${CMAKE_INSTALL_LIBDIR}/ompl_manip/plugins")
 file(RELATIVE_PATH OMPL_MANIP_LIBRARY_TO_DATA_DIR "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${OMPL_MANIP_INSTALL_DATADIR}")
 file(RELATIVE_PATH OMPL_MANIP_LIBRARY_TO_PLUGIN_DIR "/prefix/${CMAKE_INSTALL_LIBDIR}" "/prefix/${OMPL_MANIP_INSTALL_PLUGINDIR}")
 file(RELATIVE_PATH OMPL_MANIP_BIN_TO_LIBRARY_DIR "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${CMAKE_INSTALL_LIBDIR}")
-foreach(data benchmarks/scripts:scripts demos/models:demos/models benchmarks/scenarios:benchmarks/scenarios)
+foreach(data benchmarks/scripts:scripts demos/models:demos/models benchmarks/scenarios:benchmarks/scenarios
+        viewer/web:viewer)
   string(REPLACE ":" ";" data "${data}")
   list(GET data 0 from)
   list(GET data 1 to)
@@ -119,6 +120,7 @@ set(OMPL_MANIP_SOURCES
   src/affordance/GraspConstraints.cpp
   src/affordance/PlacementFunction.cpp
   src/affordance/GraphFactory.cpp
+  src/tools/Viewer.cpp
   src/tools/ManipulationProblem.cpp
   src/tools/ScenarioReader.cpp
   src/tools/ScenarioPlanners.cpp
@@ -248,6 +250,7 @@ install(TARGETS ompl-manip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/ompl_manip DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(PROGRAMS benchmarks/scripts/plot_benchmark.py DESTINATION ${OMPL_MANIP_INSTALL_DATADIR}/scripts)
 install(DIRECTORY demos/models/ DESTINATION ${OMPL_MANIP_INSTALL_DATADIR}/demos/models)
+install(DIRECTORY viewer/web/ DESTINATION ${OMPL_MANIP_INSTALL_DATADIR}/viewer)
 install(DIRECTORY benchmarks/scenarios/ DESTINATION ${OMPL_MANIP_INSTALL_DATADIR}/benchmarks/scenarios
         FILES_MATCHING PATTERN "*.yaml" PATTERN "_*" EXCLUDE)
 
@@ -262,3 +265,27 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/ompl_manipConfigVersion.
 install(FILES "${PROJECT_BINARY_DIR}/ompl_manipConfig.cmake" "${PROJECT_BINARY_DIR}/ompl_manipConfigVersion.cmake"
               cmake/ompl_manipOmplTarget.cmake
         DESTINATION ${OMPL_MANIP_INSTALL_CMAKEDIR})
+
+# The web viewer's JavaScript (tools/Viewer.h): three.js at the version pinned in
+# viewer/package-lock.json, fetched by npm when the project is built, into
+# <build>/<datadir>/ompl_manip/viewer-vendor (installed next to the viewer's own files).
+option(OMPL_MANIP_BUILD_VIEWER "fetch the web viewer's three.js with npm" ON)
+if(OMPL_MANIP_BUILD_VIEWER)
+  find_program(OMPL_MANIP_NPM npm REQUIRED)
+  set(viewer_npm "${PROJECT_BINARY_DIR}/viewer-npm")
+  set(viewer_vendor "${PROJECT_BINARY_DIR}/${OMPL_MANIP_INSTALL_DATADIR}/viewer-vendor")
+  file(MAKE_DIRECTORY "${viewer_npm}" "${viewer_vendor}")
+  add_custom_command(
+    OUTPUT "${viewer_vendor}/three.min.js"
+    COMMAND ${CMAKE_COMMAND} -E copy "${PROJECT_SOURCE_DIR}/viewer/package.json"
+            "${PROJECT_SOURCE_DIR}/viewer/package-lock.json" "${viewer_npm}"
+    COMMAND ${OMPL_MANIP_NPM} ci --no-audit --no-fund --loglevel=error
+    COMMAND ${CMAKE_COMMAND} -E copy "${viewer_npm}/node_modules/three/build/three.min.js" "${viewer_vendor}/three.min.js"
+    COMMAND ${CMAKE_COMMAND} -E copy "${viewer_npm}/node_modules/three/LICENSE" "${viewer_vendor}/three.LICENSE"
+    WORKING_DIRECTORY "${viewer_npm}"
+    DEPENDS "${PROJECT_SOURCE_DIR}/viewer/package.json" "${PROJECT_SOURCE_DIR}/viewer/package-lock.json"
+    COMMENT "npm ci: three.js for the web viewer")
+  add_custom_target(ompl_manip_viewer_vendor ALL DEPENDS "${viewer_vendor}/three.min.js")
+  install(FILES "${viewer_vendor}/three.min.js" "${viewer_vendor}/three.LICENSE"
+          DESTINATION ${OMPL_MANIP_INSTALL_DATADIR}/viewer-vendor)
+endif()

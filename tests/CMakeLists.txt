@@ -163,6 +163,12 @@ target_link_libraries(test_thesis_scenario_plans PRIVATE ompl_manip_test_plannin
 ompl_manip_add_test(test_path_optimization TIMEOUT 900 test_path_optimization.cpp)
 target_include_directories(test_path_optimization PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(test_path_optimization PRIVATE ompl_manip_test_planning ${urdfdom_LIBRARIES})
+# The web viewer in headless Chromium (tools/Viewer.h).
+if(OMPL_MANIP_BUILD_VIEWER)
+  ompl_manip_add_test(test_viewer test_viewer.cpp)
+  target_link_libraries(test_viewer PRIVATE ompl_manip_test_planning)
+  add_dependencies(test_viewer ompl_manip_viewer_vendor)
+endif()
 # util::InterruptScope, the projectors and spaces under it, planners::Interruptible
 ompl_manip_add_test(test_interrupt test_interrupt.cpp)
 # collision layer, bad input: malformed meshes, scales, primitive sizes, COLLADA node graphs

@@ -182,5 +182,42 @@ namespace ompl_manip
             }
             return ok;
         }
+
+        std::optional<std::string> findChromium()
+        {
+            for (const char *name : {"chromium", "chromium-browser", "google-chrome"})
+                if (auto found = findProgram(name))
+                    return found;
+            return std::nullopt;
+        }
+
+        bool renderPage(const std::string &page, const std::string &png, std::ostream &messages, int width, int height)
+        {
+            std::error_code ec;
+            fs::remove(png, ec);
+            const auto chromium = findChromium();
+            if (!chromium)
+            {
+                messages << "headless Chromium not found (Debian package chromium): no snapshot written" << std::endl;
+                return false;
+            }
+            std::string error;
+            const int status = runProgram({*chromium, "--headless", "--no-sandbox", "--disable-gpu",
+                                           "--enable-unsafe-swiftshader", "--use-angle=swiftshader",
+                                           "--hide-scrollbars",
+                                           "--window-size=" + std::to_string(width) + "," + std::to_string(height),
+                                           "--virtual-time-budget=5000",
+                                           "--screenshot=" + fs::absolute(png).string(), "file://" + page},
+                                          &error);
+            if (status != 0 || !fs::exists(png, ec))
+            {
+                messages << "headless Chromium did not write '" << png << "' (" << (error.empty() ? "exit status " +
+                                                                                                      std::to_string(status)
+                                                                                                : error)
+                         << ")" << std::endl;
+                return false;
+            }
+            return true;
+        }
     }  // namespace cli
 }  // namespace ompl_manip

@@ -1,6 +1,7 @@
 /* ompl_manip programs — the external tools a benchmark program hands its log to: OMPL's
  * `ompl_benchmark_statistics` (Debian package ompl-demos) for Planner Arena's SQLite database, and
- * the project's plot script (plot_benchmark.py, python3 with matplotlib) for the PNG.
+ * the project's plot script (plot_benchmark.py, python3 with matplotlib) for the PNG; headless
+ * Chromium for the viewer's snapshots (`ompl-manip view --snapshot`).
  *
  * This belongs to the programs (ompl-manip, bench_mrrt, bench_constrained_planning), never to the
  * shared library: a library that embeds in someone else's planner does not start processes. The
@@ -49,6 +50,15 @@ namespace ompl_manip
             line on `messages` says why (no script, no python3 with matplotlib, the script failed). */
         bool runPlotScript(const std::string &database, const std::vector<std::string> &arguments,
                            const std::vector<std::string> &outputs, std::ostream &messages);
+
+        /** \brief The headless Chromium of this machine (chromium, chromium-browser, google-chrome on
+            $PATH, in that order; Debian package chromium); empty if none. */
+        std::optional<std::string> findChromium();
+        /** \brief A page (an absolute file path, with a query string if wanted) rendered by headless
+            Chromium (WebGL by SwiftShader) to `png` (width × height, deleted first). True if the file was
+            written; otherwise a line on `messages` says why. */
+        bool renderPage(const std::string &page, const std::string &png, std::ostream &messages, int width = 1280,
+                        int height = 720);
     }  // namespace cli
 }  // namespace ompl_manip
 

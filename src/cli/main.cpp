@@ -22,6 +22,7 @@
 #include <ompl_manip/tools/PlannerRegistry.h>
 #include <ompl_manip/tools/ScenarioPlanners.h>
 #include <ompl_manip/tools/ScenarioWorld.h>
+#include <ompl_manip/tools/Viewer.h>
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -140,6 +141,20 @@ namespace
              "paths by ManipulationPathOptimizer, other paths by OMPL's PathSimplifier) and the run\n"
              "gets OMPL's simplified-solution columns (simplified_solution_length, simplification_time,\n"
              "simplified_correct_solution, ...)."},
+            {"view", "view SCENARIO [PATH.json] [--output DIR] [--snapshot N]",
+             "write a web page that shows the scenario and a path",
+             {{"--output", "DIR", "output directory, created if missing (default: <the scenario's output>/view)"},
+              {"--snapshot", "N", "also render N frames of the path to DIR/frame_<k>.png and side by side to\n"
+                                  "                       DIR/strip.png, with headless Chromium (Debian package chromium)"},
+              pluginOption,
+              verboseOption,
+              helpOption},
+             "Writes DIR/index.html with viewer.js, three.min.js and scene.js (tools/Viewer.h): the\n"
+             "world from its URDF geometry and the path of PATH.json (a path file of `plan`; without\n"
+             "one, the start and the goal in turn), played on load, looping, with play/pause, a time\n"
+             "slider, speed, the current transition and graph state, gripper/handle frames and contact\n"
+             "polygons to toggle, and a camera to orbit (drag) and zoom (wheel). Open it from disk in\n"
+             "a browser: no server, no network."},
             {"graph", "graph SCENARIO [--guidance none|states|waypoint|all] [--output DIR]",
              "write the constraint graphs of the scenario as Graphviz files",
              {{"--guidance", "G", "none, states, waypoint or all (default: the guidances of the scenario's planners)"},
@@ -254,6 +269,8 @@ namespace
         std::optional<std::string> output;
         std::optional<unsigned int> runs;
         std::optional<std::string> guidance;
+        std::optional<std::string> pathFile;   // view: the path file after SCENARIO
+        std::optional<unsigned int> snapshot;  // view --snapshot N
         std::vector<std::string> pluginPath;
         bool plots{true};
         bool verbose{false};
@@ -399,6 +416,8 @@ namespace
         if (auto v = text("runs"))
             a.runs = static_cast<unsigned int>(parsePositiveInteger("--runs", *v, a.verb, tools::ScenarioLimits::maxRuns));
         a.guidance = text("guidance");
+        if (auto v = text("snapshot"))
+            a.snapshot = static_cast<unsigned int>(parsePositiveInteger("--snapshot", *v, a.verb, 1000));
         a.plots = !vm.count("no-plots");
         a.verbose = vm.count("verbose") > 0;
         if (vm.count("plugin-path"))
@@ -419,6 +438,12 @@ namespace
         }
         if (scenarios.empty())
             throw UsageError("'" + a.verb + "' needs a SCENARIO file", a.verb);
+        if (a.verb == "view" && scenarios.size() == 2)
+        {
+            a.scenario = scenarios[0];
+            a.pathFile = scenarios[1];
+            return a;
+        }
         if (scenarios.size() > 1)
             throw UsageError("'" + a.verb + "' takes one SCENARIO file, got '" + scenarios[0] + "' and '" +
                                  scenarios[1] + "'",
@@ -581,6 +606,7 @@ namespace
                 throw std::runtime_error("cannot write '" + file + "'");
             std::cout << "path written to " << file << " (densified every " << problem.collisionStep << ")"
                       << std::endl;
+            std::cout << "view: ompl-manip view " << scenario.file << " " << fs::absolute(file).string() << std::endl;
 
             // The trajectory: URDF velocity limits, the scenario's acceleration limit.
             const planners::TimingLimits limits = planners::TimingLimits::fromDevice(
@@ -671,6 +697,40 @@ namespace
         std::cout << "plot: " << (plot.empty() ? std::string("(not written)") : plot) << "\n";
         std::cout << "json: " << result.jsonFile << "\n";
         std::cout << result.json() << std::endl;
+        return 0;
+    }
+
+    int runView(const Arguments &a, tools::ScenarioWorld &world)
+    {
+        const std::string dir = a.output ? *a.output : joinPath(outputDirectory(a, world.scenario()), "view");
+        std::vector<tools::ViewerState> states;
+        if (a.pathFile)
+            states = tools::readPathStates(*a.pathFile, world.device()->configurationSpace().nq());
+        tools::ViewerOptions options;
+        options.outputDirectory = dir;
+        const std::string page = tools::writeViewer(world, states, options);
+        std::cout << "view: " << fs::absolute(page).string() << " ("
+                  << (a.pathFile ? std::to_string(states.size()) + " states of " + *a.pathFile : std::string("start and goal"))
+                  << ")" << std::endl;
+        if (a.snapshot)
+        {
+            const unsigned int n = *a.snapshot;
+            const std::size_t frames = std::max<std::size_t>(1, std::min<std::size_t>(states.empty() ? 2 : states.size(), 2000));
+            for (unsigned int k = 0; k < n; ++k)
+            {
+                const std::size_t frame = n == 1 ? 0 : k * (frames - 1) / (n - 1);
+                const std::string png = joinPath(dir, "frame_" + std::to_string(k) + ".png");
+                if (!cli::renderPage(fs::absolute(page).string() + "?frame=" + std::to_string(frame), png, std::cerr))
+                    return 1;
+                std::cout << "snapshot: " << png << " (frame " << frame << ")" << std::endl;
+            }
+            // The same frames side by side in one picture.
+            const std::string strip = joinPath(dir, "strip.png");
+            if (!cli::renderPage(fs::absolute(page).string() + "?strip=" + std::to_string(n), strip, std::cerr,
+                                 static_cast<int>(std::min(2400u, 320 * n)), 320))
+                return 1;
+            std::cout << "strip: " << strip << " (" << n << " frames)" << std::endl;
+        }
         return 0;
     }
 
@@ -849,6 +909,8 @@ namespace
             return runPlan(a, world);
         if (a.verb == "benchmark")
             return runBenchmark(a, world);
+        if (a.verb == "view")
+            return runView(a, world);
         return runGraph(a, world);
     }
 

@@ -14,6 +14,7 @@ option(OMPL_MANIP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(OMPL_MANIP_BUILD_DEMOS "Build the demo programs" ON)
 option(OMPL_MANIP_KEEP_ASSERTS "Keep assert() active in Release builds (the library, tests, demos, ompl-manip; never the benchmarks)" ON)
 option(OMPL_MANIP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OMPL_MANIP_BUILD_VIEWER "Fetch the web viewer's three.js with npm (ompl-manip view, test_viewer)" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -202,6 +203,29 @@ endif()
 
 # ompl_manip's own planners (MRRT, ContinuousRRT) come to the planner registry from a plugin,
 # built for each library copy into the copy's plugin directory.
+# The web viewer's JavaScript (tools/Viewer.h): three.js at the version pinned in
+# viewer/package-lock.json, fetched by npm when the project is built, into
+# <build>/<datadir>/ompl_manip/viewer-vendor (installed next to the viewer's own files).
+if(OMPL_MANIP_BUILD_VIEWER)
+  find_program(OMPL_MANIP_NPM npm REQUIRED)
+  set(viewer_npm "${PROJECT_BINARY_DIR}/viewer-npm")
+  set(viewer_vendor "${PROJECT_BINARY_DIR}/${OMPL_MANIP_INSTALL_DATADIR}/viewer-vendor")
+  file(MAKE_DIRECTORY "${viewer_npm}" "${viewer_vendor}")
+  add_custom_command(
+    OUTPUT "${viewer_vendor}/three.min.js"
+    COMMAND ${CMAKE_COMMAND} -E copy "${PROJECT_SOURCE_DIR}/viewer/package.json"
+            "${PROJECT_SOURCE_DIR}/viewer/package-lock.json" "${viewer_npm}"
+    COMMAND ${OMPL_MANIP_NPM} ci --no-audit --no-fund --loglevel=error
+    COMMAND ${CMAKE_COMMAND} -E copy "${viewer_npm}/node_modules/three/build/three.min.js" "${viewer_vendor}/three.min.js"
+    COMMAND ${CMAKE_COMMAND} -E copy "${viewer_npm}/node_modules/three/LICENSE" "${viewer_vendor}/three.LICENSE"
+    WORKING_DIRECTORY "${viewer_npm}"
+    DEPENDS "${PROJECT_SOURCE_DIR}/viewer/package.json" "${PROJECT_SOURCE_DIR}/viewer/package-lock.json"
+    COMMENT "npm ci: three.js for the web viewer")
+  add_custom_target(ompl_manip_viewer_vendor ALL DEPENDS "${viewer_vendor}/three.min.js")
+  install(FILES "${viewer_vendor}/three.min.js" "${viewer_vendor}/three.LICENSE"
+          DESTINATION ${OMPL_MANIP_INSTALL_DATADIR}/viewer-vendor)
+endif()
+
 add_subdirectory(plugins)
 
 # What the programs share and the library must not do (start processes: ompl_benchmark_statistics,
@@ -265,27 +289,3 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/ompl_manipConfigVersion.
 install(FILES "${PROJECT_BINARY_DIR}/ompl_manipConfig.cmake" "${PROJECT_BINARY_DIR}/ompl_manipConfigVersion.cmake"
               cmake/ompl_manipOmplTarget.cmake
         DESTINATION ${OMPL_MANIP_INSTALL_CMAKEDIR})
-
-# The web viewer's JavaScript (tools/Viewer.h): three.js at the version pinned in
-# viewer/package-lock.json, fetched by npm when the project is built, into
-# <build>/<datadir>/ompl_manip/viewer-vendor (installed next to the viewer's own files).
-option(OMPL_MANIP_BUILD_VIEWER "fetch the web viewer's three.js with npm" ON)
-if(OMPL_MANIP_BUILD_VIEWER)
-  find_program(OMPL_MANIP_NPM npm REQUIRED)
-  set(viewer_npm "${PROJECT_BINARY_DIR}/viewer-npm")
-  set(viewer_vendor "${PROJECT_BINARY_DIR}/${OMPL_MANIP_INSTALL_DATADIR}/viewer-vendor")
-  file(MAKE_DIRECTORY "${viewer_npm}" "${viewer_vendor}")
-  add_custom_command(
-    OUTPUT "${viewer_vendor}/three.min.js"
-    COMMAND ${CMAKE_COMMAND} -E copy "${PROJECT_SOURCE_DIR}/viewer/package.json"
-            "${PROJECT_SOURCE_DIR}/viewer/package-lock.json" "${viewer_npm}"
-    COMMAND ${OMPL_MANIP_NPM} ci --no-audit --no-fund --loglevel=error
-    COMMAND ${CMAKE_COMMAND} -E copy "${viewer_npm}/node_modules/three/build/three.min.js" "${viewer_vendor}/three.min.js"
-    COMMAND ${CMAKE_COMMAND} -E copy "${viewer_npm}/node_modules/three/LICENSE" "${viewer_vendor}/three.LICENSE"
-    WORKING_DIRECTORY "${viewer_npm}"
-    DEPENDS "${PROJECT_SOURCE_DIR}/viewer/package.json" "${PROJECT_SOURCE_DIR}/viewer/package-lock.json"
-    COMMENT "npm ci: three.js for the web viewer")
-  add_custom_target(ompl_manip_viewer_vendor ALL DEPENDS "${viewer_vendor}/three.min.js")
-  install(FILES "${viewer_vendor}/three.min.js" "${viewer_vendor}/three.LICENSE"
-          DESTINATION ${OMPL_MANIP_INSTALL_DATADIR}/viewer-vendor)
-endif()

@@ -161,3 +161,32 @@ TEST(Viewer, BadPathFilesNameTheFileAndTheState)
     EXPECT_EQ(errorOf("{\"states\": [{\"q\": [0, 1], \"transition\": \"t\", \"state\": \"s\", \"segment\": 3}]}", 2), "no error");
     fs::remove_all(dir);
 }
+
+TEST(Viewer, WithoutAPathTheStartAndTheGoalsAreTheFrames)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(1);
+    tools::ScenarioWorld world(tools::loadScenario(ompl_manip_tests::scenarioFile("ur5_ball_pick_and_place.yaml")));
+    const fs::path dir = fs::temp_directory_path() / ("ompl_manip_test_viewer_start_" + std::to_string(::getpid()));
+    tools::ViewerOptions options;
+    options.outputDirectory = dir.string();
+    tools::writeViewer(world, {}, options);
+    const std::string scene = readAll(dir / "scene.js");
+    EXPECT_EQ(scene.rfind("window.OMPL_MANIP_VIEW = {", 0), 0u);
+    auto count = [&](const std::string &what) {
+        std::size_t n = 0;
+        for (std::size_t at = scene.find(what); at != std::string::npos; at = scene.find(what, at + 1))
+            ++n;
+        return n;
+    };
+    EXPECT_EQ(count("\"state\": \"start\""), 1u);
+    EXPECT_EQ(count("\"state\": \"goal\""), world.goals().size());
+    EXPECT_GE(world.goals().size(), 1u);
+    // One pose per link in every frame; the documentation's gripper, handle and contacts as markers.
+    EXPECT_EQ(count("\"poses\": ["), 1u + world.goals().size());
+    EXPECT_GE(count("\"kind\": \"gripper\""), 1u);
+    EXPECT_GE(count("\"kind\": \"handle\""), 1u);
+    EXPECT_GE(count("\"kind\": \"contact\""), 2u);
+    EXPECT_GE(count("\"type\": \"mesh\""), 1u);
+    fs::remove_all(dir);
+}

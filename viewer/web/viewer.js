@@ -2,7 +2,7 @@
  *
  * Links are groups placed at their world pose of the current frame; their collision geometry,
  * gripper/handle frames (axes) and contact polygons (outlines) are children. The path plays on
- * load, looping (about 30 frames per second at speed 1). URL parameters: ?frame=K shows frame K,
+ * load, looping (about 30 frames per second at speed 1; start and goal alone, one per second). URL parameters: ?frame=K shows frame K,
  * paused (snapshots); ?test=1 runs the test hook and writes its JSON into <pre id="test-result">.
  * window.omplManipViewer is the hook: frame count, setFrame(k), worldPosition(name) of a link or
  * marker, nonBackgroundPixels().
@@ -164,7 +164,9 @@
   }
   let last = null;
   function tick(now) {
-    if (last !== null && playing) position = (position + (now - last) * 0.03 * Number(speed.value)) % frames.length;
+    // A path: about 30 frames per second at speed 1; a few frames (start and goal): one per second.
+    const rate = frames.length <= 10 ? 0.001 : 0.03;
+    if (last !== null && playing) position = (position + (now - last) * rate * Number(speed.value)) % frames.length;
     last = now;
     draw();
     window.requestAnimationFrame(tick);

@@ -371,6 +371,21 @@ TEST_F(CliTest, PlanWritesThePathOfEachPlannerKind)
             const Result bad = run("plan " + quote(scenario.string()) + " --optimize -1");
             EXPECT_EQ(bad.status, 2);
             EXPECT_THAT(bad.err, HasSubstr("--optimize"));
+            // --path-step: the states of the file that far apart (configuration distance), at most.
+            const Result coarse = run("plan " + quote(scenario.string()) + " --planner " + planner +
+                                      " --time 10 --optimize 0 --path-step 0.05 --output " + quote((out / "coarse").string()));
+            ASSERT_EQ(coarse.status, 0) << coarse.out << coarse.err;
+            boost::property_tree::ptree coarseJson;
+            std::istringstream coarseIn(readFile(out / "coarse" / "tiny_ball_path.json"));
+            ASSERT_NO_THROW(boost::property_tree::read_json(coarseIn, coarseJson));
+            const std::size_t fine = json.get_child("raw.states").size(), few = coarseJson.get_child("states").size();
+            EXPECT_LT(few, fine) << "--path-step 0.05 should write fewer states than the default 0.005";
+            for (const char *step : {"0", "-1", "x", "11"})
+            {
+                const Result wrong = run("plan " + quote(scenario.string()) + " --path-step " + step);
+                EXPECT_EQ(wrong.status, 2) << step;
+                EXPECT_THAT(wrong.err, HasSubstr("--path-step")) << step;
+            }
         }
         else
             EXPECT_EQ(states.front().second.get<std::string>("graph_state"), "free");

@@ -1,7 +1,7 @@
 /* ompl-manip — the command-line program of ompl_manip: plan, benchmark and draw the constraint
  * graphs of a scenario file (tools/Scenario.h).
  *
- *   ompl-manip plan SCENARIO [--planner NAME] [--time T] [--optimize T] [--seed S] [--output DIR]
+ *   ompl-manip plan SCENARIO [--planner NAME] [--time T] [--optimize T] [--path-step S] [--seed S] [--output DIR]
  *   ompl-manip benchmark SCENARIO [--runs N] [--time T] [--optimize T] [--seed S] [--output DIR] [--no-plots]
  *   ompl-manip graph SCENARIO [--guidance none|states|waypoint|all] [--output DIR]
  *   ompl-manip --help | help [VERB] | VERB --help
@@ -95,11 +95,13 @@ namespace
     const std::vector<VerbHelp> &verbs()
     {
         static const std::vector<VerbHelp> v{
-            {"plan", "plan SCENARIO [--planner NAME] [--time T] [--optimize T] [--seed S] [--output DIR]",
+            {"plan", "plan SCENARIO [--planner NAME] [--time T] [--optimize T] [--path-step S] [--seed S] [--output DIR]",
              "one run of one planner of the scenario",
              {{"--planner", "NAME", "the scenario planner to run (default: the first one listed)"},
               {"--time", "T", "time limit in seconds (default: the scenario's time_limit)"},
               optimizeOption,
+              {"--path-step", "S", "configuration distance between the states of the path file (default\n"
+                                   "                       0.005: a few millimetres of motion per state)"},
               {"--seed", "S", "ompl::RNG seed, 1 to 4294967295 in decimal digits (default: the scenario's seed)"},
               {"--output", "DIR", "output directory, created if missing (default: the scenario's output)"},
               pluginOption,
@@ -265,6 +267,7 @@ namespace
         std::optional<std::string> planner;
         std::optional<double> time;
         std::optional<double> optimize;
+        std::optional<double> pathStep;        // plan --path-step
         std::optional<unsigned int> seed;
         std::optional<std::string> output;
         std::optional<unsigned int> runs;
@@ -397,6 +400,16 @@ namespace
                                  a.verb);
             a.optimize = t;
         }
+        if (auto v = text("path-step"))
+        {
+            errno = 0;
+            char *end = nullptr;
+            const double step = std::strtod(v->c_str(), &end);
+            if (v->empty() || *end != '\0' || errno != 0 || !std::isfinite(step) || !(step > 0.0) || step > 10.0)
+                throw UsageError("--path-step expects a configuration distance above 0 and at most 10, not '" + *v + "'",
+                                 a.verb);
+            a.pathStep = step;
+        }
         if (auto v = text("seed"))
         {
             const std::optional<unsigned int> seed = tools::parseSeed(*v);
@@ -506,6 +519,10 @@ namespace
         out << "\n]}\n";
     }
 
+    /** plan's default --path-step: about 4 mm of gripper motion on the UR5-like arm, 4 mm of a foot of
+        the humanoid (the path checker of the tests allows 1 cm between consecutive states). */
+    constexpr double defaultPathStep = 0.005;
+
     int runPlan(const Arguments &a, tools::ScenarioWorld &world)
     {
         const tools::Scenario &scenario = world.scenario();
@@ -581,8 +598,9 @@ namespace
             // The file: the optimized path as ManipulationPath::writeJson writes it, with the raw path and
             // the optimization's figures as two more members.
             std::ostringstream optimizedJson, rawJson;
-            path.writeJson(optimizedJson, problem.collisionStep);
-            raw.writeJson(rawJson, problem.collisionStep);
+            const double pathStep = a.pathStep.value_or(defaultPathStep);
+            path.writeJson(optimizedJson, pathStep);
+            raw.writeJson(rawJson, pathStep);
             std::string text = optimizedJson.str();
             const std::size_t close = text.rfind('}');
             std::ostringstream extra;
@@ -604,7 +622,7 @@ namespace
             out << text;
             if (!out)
                 throw std::runtime_error("cannot write '" + file + "'");
-            std::cout << "path written to " << file << " (densified every " << problem.collisionStep << ")"
+            std::cout << "path written to " << file << " (densified every " << pathStep << ")"
                       << std::endl;
             std::cout << "view: ompl-manip view " << scenario.file << " " << fs::absolute(file).string() << std::endl;
 

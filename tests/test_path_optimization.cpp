@@ -514,3 +514,45 @@ TEST(PathOptimization, SegmentsThatGoNowhereAreNoMotions)
     const auto out = optimizer.optimize(path, ompl::base::PlannerTerminationCondition([] { return true; }));
     EXPECT_EQ(out.segments().size(), raw.segments().size());
 }
+
+TEST(PathOptimization, FullTurnsKeepTheChainJunctions)
+{
+    // MRRT's defaults (no local targets) give the UR5 wrist turns of more than half a turn that a full
+    // turn shortens. The chain junctions of the input stay junctions of the output, in order, as
+    // the same placement of every link (the independent checker's forward kinematics: a junction
+    // turned by 2π is the same configuration of the world).
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const std::string file = ompl_manip_tests::scenarioFile("ur5_ball_pick_and_place.yaml");
+    pc::World checker(file);
+    ompl_manip_tests::PlanOptions defaults;
+    defaults.parameters.clear();
+    std::size_t turned = 0;
+    for (unsigned int seed : {1u, 2u, 3u, 4u})
+    {
+        const auto planned = ompl_manip_tests::plan(file, affordance::Guidance::Waypoints, seed, defaults);
+        ASSERT_TRUE(planned.solved);
+        planners::ManipulationPathOptimizer optimizer(planned.setup->getSpaceInformation());
+        optimizer.setSeed(seed);
+        planners::PathOptimizationStatistics stats;
+        const auto out = optimizer.optimize(*planned.path, ompl::base::timedPlannerTerminationCondition(120.0), &stats);
+        turned += stats.turnShifts;
+        auto samePlacement = [&](const Eigen::VectorXd &a, const Eigen::VectorXd &b) {
+            const auto pa = checker.forwardKinematics(a), pb = checker.forwardKinematics(b);
+            for (std::size_t l = 0; l < pa.size(); ++l)
+                if ((pa[l].translation() - pb[l].translation()).norm() > 1e-7 ||
+                    (pa[l].linear() - pb[l].linear()).norm() > 1e-7)
+                    return false;
+            return true;
+        };
+        const auto wa = chainJunctions(*planned.path);
+        std::size_t next = 0;
+        for (std::size_t k = 0; k + 1 < out.segments().size() && next < wa.size(); ++k)
+            if (samePlacement(out.segments()[k].last(), wa[next]))
+                ++next;
+        EXPECT_EQ(next, wa.size()) << "seed " << seed << ": chain junction " << next << " of " << wa.size() << " lost";
+        std::ostringstream json;
+        out.writeJson(json, ompl_manip_tests::kPathStep);
+        EXPECT_TRUE(ompl_manip_tests::passesChecker(checker.check(pc::readPathJson(json.str()))));
+    }
+    EXPECT_GT(turned, 0u) << "no full turn in four plans: the test shows nothing";
+}

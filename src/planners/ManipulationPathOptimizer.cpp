@@ -659,6 +659,14 @@ namespace ompl_manip
                 for (Piece &q : next)
                     if (!I.certify(q))
                         return false;
+                // The kept chain junctions inside the turned part are turned with it (they stay kept).
+                for (auto &junction : I.junctions)
+                    for (std::size_t p = k1; p < k2; ++p)
+                        if (junction == at(p))
+                        {
+                            junction[coordinate] += turn;
+                            break;
+                        }
                 pieces = std::move(next);
                 index();
                 ++stats.turnShifts;
